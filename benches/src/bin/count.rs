@@ -11,7 +11,10 @@ use tiretrac_benches::{cycle, scenario_points, Floor, Generic, Soa, SCENARIOS};
 use tiretrac_core::batch::EvaluateSlices;
 use tiretrac_core::batch::{Column, Inputs, OnInvalid, Outputs};
 use tiretrac_core::simd::EvaluateSimd;
-use tiretrac_core::{AnyModel, HsriNbs1, OperatingPoint, TireParams, Traction, TractionModel};
+use tiretrac_core::lanes::evaluate_slices_lanes;
+use tiretrac_core::{
+    AnyModel, HsriNbs1, Kernel, OperatingPoint, TireParams, Traction, TractionModel,
+};
 
 /// The implementations this binary can count.
 const IMPLS: &[&str] = &[
@@ -27,6 +30,10 @@ const IMPLS: &[&str] = &[
     "simd",
     "simd_any",
     "simd_generic",
+    "lanes4",
+    "lanes8",
+    "lanes4_mz",
+    "lanes8_mz",
 ];
 
 /// Whether `imp` is wired for `model` (the floor and the concrete type exist for
@@ -137,6 +144,10 @@ fn main() -> ExitCode {
             &mut al,
         ),
         "slices_any" => slices(&any, &soa, &mut fx, &mut fy, &mut al),
+        "lanes4" => lanes::<4>(&any, &soa, &mut fx, &mut fy, &mut al, false),
+        "lanes8" => lanes::<8>(&any, &soa, &mut fx, &mut fy, &mut al, false),
+        "lanes4_mz" => lanes::<4>(&any, &soa, &mut fx, &mut fy, &mut al, true),
+        "lanes8_mz" => lanes::<8>(&any, &soa, &mut fx, &mut fy, &mut al, true),
         _ => {
             eprintln!("unknown impl {what}");
             return ExitCode::FAILURE;
@@ -192,4 +203,56 @@ fn simd<M: TractionModel + 'static>(
     out.mode = Some(&mut mode);
     let _ = black_box(m.evaluate_slices_simd(&inputs, &mut out, OnInvalid::Fill));
     black_box(&mode);
+}
+
+/// The lane kernel at width `N` for the concrete model of `any` (dispatched once),
+/// with the outputs of [`slices`], plus `mz` with `moment` (without it the moment is
+/// not computed).
+#[inline(never)]
+fn lanes<const N: usize>(
+    any: &AnyModel,
+    soa: &Soa,
+    fx: &mut [f64],
+    fy: &mut [f64],
+    al: &mut [f64],
+    moment: bool,
+) {
+    fn run<M: Kernel, const N: usize>(
+        m: &M,
+        soa: &Soa,
+        fx: &mut [f64],
+        fy: &mut [f64],
+        al: &mut [f64],
+        moment: bool,
+    ) {
+        let inputs = Inputs {
+            sx: Column::Slice(&soa.sx),
+            alpha: Column::Slice(&soa.alpha),
+            fz: Column::Slice(&soa.fz),
+            v: Column::Slice(&soa.v),
+        };
+        let mut mode = vec![0u8; fx.len()];
+        let mut mz = vec![0.0; fx.len()];
+        let mut out = Outputs::new(fx, fy);
+        out.adhesion_limit = Some(al);
+        out.mode = Some(&mut mode);
+        if moment {
+            out.mz = Some(&mut mz);
+        }
+        let _ = black_box(evaluate_slices_lanes::<M, N>(
+            m,
+            &inputs,
+            &mut out,
+            OnInvalid::Fill,
+        ));
+        black_box((&mode, &mz));
+    }
+    match any {
+        AnyModel::HsriNbs1(m) => run::<_, N>(m, soa, fx, fy, al, moment),
+        AnyModel::HsriNbs2(m) => run::<_, N>(m, soa, fx, fy, al, moment),
+        AnyModel::Goodyear(m) => run::<_, N>(m, soa, fx, fy, al, moment),
+        AnyModel::Sakai(m) => run::<_, N>(m, soa, fx, fy, al, moment),
+        AnyModel::HsriNbs3(m) => run::<_, N>(m, soa, fx, fy, al, moment),
+        _ => run::<_, N>(any, soa, fx, fy, al, moment),
+    }
 }

@@ -50,20 +50,24 @@ impl Forces<f64> {
 /// parameters can carry derivatives; `self` contributes only the model's options (e.g.
 /// the Goodyear pressure distribution).
 pub trait Kernel: TractionModel {
-    /// Forces, moment and limits at slip state `slip` (from
+    /// Forces, limits and, with `MOMENT`, the moment at slip state `slip` (from
     /// [`Slip::of`]`(sx, alpha, tire)`), load `fz` \[force\] (`> 0`) and travel speed `v`
     /// [length/time], for the tire values `tire`.
-    fn forces<T: Scalar>(
+    ///
+    /// Without `MOMENT` only what the forces need is computed: no moment term of any
+    /// region, no carcass term, and `mz` is `None` (for a caller that does not ask for
+    /// the moment, e.g. a batch without an `mz` output). The forces and limits are the
+    /// same bits either way.
+    fn forces_with<T: Scalar, const MOMENT: bool>(
         &self,
         tire: &impl TireValues<T>,
         slip: &Slip<T>,
         fz: T,
         v: T,
     ) -> Forces<T>;
-}
 
-impl Kernel for AnyModel {
-    #[inline]
+    /// Forces, moment and limits: [`forces_with`](Kernel::forces_with) with the moment.
+    #[inline(always)]
     fn forces<T: Scalar>(
         &self,
         tire: &impl TireValues<T>,
@@ -71,6 +75,19 @@ impl Kernel for AnyModel {
         fz: T,
         v: T,
     ) -> Forces<T> {
-        crate::models::dispatch!(self, m => m.forces(tire, slip, fz, v))
+        self.forces_with::<T, true>(tire, slip, fz, v)
+    }
+}
+
+impl Kernel for AnyModel {
+    #[inline]
+    fn forces_with<T: Scalar, const MOMENT: bool>(
+        &self,
+        tire: &impl TireValues<T>,
+        slip: &Slip<T>,
+        fz: T,
+        v: T,
+    ) -> Forces<T> {
+        crate::models::dispatch!(self, m => m.forces_with::<T, MOMENT>(tire, slip, fz, v))
     }
 }

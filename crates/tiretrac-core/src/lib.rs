@@ -31,6 +31,7 @@ pub mod engine;
 pub mod error;
 pub mod friction;
 pub mod kernel;
+pub mod lanes;
 pub mod load;
 pub mod model;
 pub mod models;

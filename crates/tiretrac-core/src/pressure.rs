@@ -56,13 +56,15 @@ impl Pressure {
     #[inline]
     #[must_use]
     pub fn shape<T: Scalar>(self, t: T) -> T {
-        if !(0.0..=1.0).contains(&t.re()) {
-            return T::cst(0.0);
-        }
-        match self {
-            Pressure::Uniform => T::cst(1.0),
-            Pressure::Parabolic => t * 6.0 * (T::cst(1.0) - t),
-        }
+        let (zero, one) = (T::cst(0.0), T::cst(1.0));
+        T::branch(
+            t.is_ge(zero) & t.is_le(one),
+            || match self {
+                Pressure::Uniform => one,
+                Pressure::Parabolic => t * 6.0 * (one - t),
+            },
+            || zero,
+        )
     }
 
     /// `int_0^t p(s) ds`: fraction of the load carried ahead of `t`.
@@ -130,35 +132,33 @@ impl Pressure {
     ) -> AdhesionLimit<T> {
         let grip = mu * fz;
         match self {
-            Pressure::Uniform => {
-                if (slip_modulus * 2.0).re() <= grip.re() {
-                    // Complete adhesion (also without slip): the stress peaks at the exit.
-                    AdhesionLimit {
-                        fraction: T::cst(1.0),
-                        stress: slip_modulus * 2.0 / l,
-                    }
-                } else {
-                    // 0 <= xi_a < L; at lock |S| = inf and xi_a = 0 with stress mu Fz / L.
-                    AdhesionLimit {
-                        fraction: grip / (slip_modulus * 2.0),
-                        stress: grip / l,
-                    }
-                }
-            }
-            Pressure::Parabolic => {
-                if slip_modulus.re() >= (grip * 3.0).re() {
-                    AdhesionLimit {
-                        fraction: T::cst(0.0),
-                        stress: T::cst(0.0),
-                    }
-                } else {
+            Pressure::Uniform => T::branch(
+                (slip_modulus * 2.0).is_le(grip),
+                // Complete adhesion (also without slip): the stress peaks at the exit.
+                || AdhesionLimit {
+                    fraction: T::cst(1.0),
+                    stress: slip_modulus * 2.0 / l,
+                },
+                // 0 <= xi_a < L; at lock |S| = inf and xi_a = 0 with stress mu Fz / L.
+                || AdhesionLimit {
+                    fraction: grip / (slip_modulus * 2.0),
+                    stress: grip / l,
+                },
+            ),
+            Pressure::Parabolic => T::branch(
+                slip_modulus.is_ge(grip * 3.0),
+                || AdhesionLimit {
+                    fraction: T::cst(0.0),
+                    stress: T::cst(0.0),
+                },
+                || {
                     let a = T::cst(1.0) - slip_modulus / (grip * 3.0);
                     AdhesionLimit {
                         fraction: a,
                         stress: slip_modulus * 2.0 * a / l,
                     }
-                }
-            }
+                },
+            ),
         }
     }
 }

@@ -8,13 +8,28 @@
 //! `derivatives` feature they are also instantiated with forward-mode dual numbers
 //! (`num_dual::DualSVec64<N>`), which carry the exact first derivatives with respect to
 //! up to `N` seeded inputs and parameters alongside the value
-//! (the `derivatives` module).
+//! (the `derivatives` module). The data-parallel batch kernels instantiate them with
+//! [`Lanes<N>`](crate::lanes::Lanes), `N` operating points at once.
 //!
-//! Every branch of the kernels (mode and region limits, clamps, the wheel-lock case)
-//! compares real parts ([`Scalar::re`]): the derivative is that of the branch taken, so
-//! at a boundary between two branches it is one-sided.
+//! # Branches as masks
+//! Every branch of the kernels (mode and region limits, clamps, the wheel-lock case) is
+//! a comparison giving a [`Scalar::Mask`] and a [`Scalar::branch`] on it:
+//!
+//! - `f64`: the mask is a `bool` and `branch(m, then, otherwise)` is exactly
+//!   `if m { then() } else { otherwise() }` (only the side taken is computed);
+//! - dual numbers: the comparisons compare real parts, so the derivative is that of the
+//!   branch taken, and at a boundary between two branches it is one-sided;
+//! - lanes: the mask holds one `bool` per lane; where all lanes agree only that side is
+//!   computed, otherwise both are and the results are blended lane by lane
+//!   ([`Select`]). Each lane gets what the `f64` branch gives for its own point.
+//!
+//! A branch may return any [`Select`] type: a number, a tuple of them, or one of the
+//! kernels' small result structs (region forces, an adhesion limit, a tread point).
 
-use core::ops::{Add, Div, Mul, Neg, Sub};
+use core::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
+
+use crate::pressure::AdhesionLimit;
+use crate::regions::{RegionForces, TreadPoint};
 
 /// A real number, or a real number carrying derivatives, as the model kernels compute
 /// with it. Implemented for `f64` (the evaluation path) and, with the `derivatives`
@@ -38,20 +53,56 @@ pub trait Scalar:
     + Mul<f64, Output = Self>
     + Div<f64, Output = Self>
 {
+    /// The outcome of a comparison: `bool` for `f64` and dual numbers, one `bool` per
+    /// lane for [`Lanes`](crate::lanes::Lanes).
+    type Mask: Mask;
+
     /// The constant `x` (no derivative).
     fn cst(x: f64) -> Self;
 
-    /// The real part (the value itself for `f64`); every branch of the kernels compares it.
-    fn re(self) -> f64;
+    /// `self < other` (by real part for dual numbers, lane by lane for lanes).
+    fn is_lt(self, other: Self) -> Self::Mask;
+    /// `self <= other` (see [`is_lt`](Scalar::is_lt)).
+    fn is_le(self, other: Self) -> Self::Mask;
+    /// `self > other` (see [`is_lt`](Scalar::is_lt)).
+    fn is_gt(self, other: Self) -> Self::Mask;
+    /// `self >= other` (see [`is_lt`](Scalar::is_lt)).
+    fn is_ge(self, other: Self) -> Self::Mask;
+    /// `self == other` (see [`is_lt`](Scalar::is_lt)).
+    fn is_eq(self, other: Self) -> Self::Mask;
+
+    /// `a` where `mask` holds, else `b` (both already computed).
+    fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
+
+    /// The branch `if mask { then() } else { otherwise() }` of the kernels, for any
+    /// [`Select`] result: exactly that `if` for `f64` and dual numbers; for lanes only
+    /// the side all lanes take when they agree, otherwise both sides blended lane by
+    /// lane (each lane's value is that of its own side).
+    #[inline(always)]
+    fn branch<R: Select<Self>>(
+        mask: Self::Mask,
+        then: impl FnOnce() -> R,
+        otherwise: impl FnOnce() -> R,
+    ) -> R {
+        if mask.all() {
+            then()
+        } else if !mask.any() {
+            otherwise()
+        } else {
+            R::select(mask, then(), otherwise())
+        }
+    }
 
     /// Square root.
     fn sqrt(self) -> Self;
 
-    /// The larger of `self` and `other` by real part; for `f64` exactly [`f64::max`].
+    /// The larger of `self` and `other` (by real part for dual numbers); for `f64`
+    /// exactly [`f64::max`], for lanes `f64::max` lane by lane.
     fn max(self, other: Self) -> Self;
 
-    /// `self` clamped to `lo..=hi` by real part (a clamped value is the constant bound);
-    /// for `f64` exactly [`f64::clamp`].
+    /// `self` clamped to `lo..=hi` (by real part for dual numbers, where a clamped
+    /// value is the constant bound); for `f64` exactly [`f64::clamp`], for lanes
+    /// `f64::clamp` lane by lane.
     fn clamp(self, lo: f64, hi: f64) -> Self;
 
     /// `(sin x, cos x)` on the slip-angle domain: [`slip::sin_cos`](crate::slip::sin_cos)
@@ -73,14 +124,122 @@ pub trait Scalar:
     fn product(factors: &[Self]) -> Self;
 }
 
+/// A comparison's outcome in a kernel's number type ([`Scalar::Mask`]).
+pub trait Mask:
+    Copy + core::fmt::Debug + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self>
+{
+    /// Whether it holds everywhere (the `bool` itself; every lane).
+    fn all(self) -> bool;
+    /// Whether it holds anywhere (the `bool` itself; some lane).
+    fn any(self) -> bool;
+}
+
+impl Mask for bool {
+    #[inline(always)]
+    fn all(self) -> bool {
+        self
+    }
+    #[inline(always)]
+    fn any(self) -> bool {
+        self
+    }
+}
+
+/// A value a kernel branch ([`Scalar::branch`]) returns: blended by a mask of the
+/// number type `T`, component by component.
+pub trait Select<T: Scalar>: Sized {
+    /// `a` where `mask` holds, else `b`.
+    fn select(mask: T::Mask, a: Self, b: Self) -> Self;
+}
+
+impl<T: Scalar> Select<T> for T {
+    #[inline(always)]
+    fn select(mask: T::Mask, a: Self, b: Self) -> Self {
+        T::select(mask, a, b)
+    }
+}
+
+impl<T: Scalar, A: Select<T>, B: Select<T>> Select<T> for (A, B) {
+    #[inline(always)]
+    fn select(mask: T::Mask, a: Self, b: Self) -> Self {
+        (A::select(mask, a.0, b.0), B::select(mask, a.1, b.1))
+    }
+}
+
+impl<T: Scalar, A: Select<T>, B: Select<T>, C: Select<T>> Select<T> for (A, B, C) {
+    #[inline(always)]
+    fn select(mask: T::Mask, a: Self, b: Self) -> Self {
+        (
+            A::select(mask, a.0, b.0),
+            B::select(mask, a.1, b.1),
+            C::select(mask, a.2, b.2),
+        )
+    }
+}
+
+/// [`Select`] for a struct whose fields are all of the number type `T`.
+macro_rules! select_fields {
+    ($ty:ident { $($field:ident),* }) => {
+        impl<T: Scalar> Select<T> for $ty<T> {
+            #[inline(always)]
+            fn select(mask: T::Mask, a: Self, b: Self) -> Self {
+                Self {
+                    $($field: T::select(mask, a.$field, b.$field)),*
+                }
+            }
+        }
+    };
+}
+select_fields!(RegionForces { fx, fy, mz });
+select_fields!(TreadPoint { qx, qy, u, v });
+select_fields!(AdhesionLimit { fraction, stress });
+
 impl Scalar for f64 {
+    type Mask = bool;
+
     #[inline(always)]
     fn cst(x: f64) -> Self {
         x
     }
     #[inline(always)]
-    fn re(self) -> f64 {
-        self
+    fn is_lt(self, other: Self) -> bool {
+        self < other
+    }
+    #[inline(always)]
+    fn is_le(self, other: Self) -> bool {
+        self <= other
+    }
+    #[inline(always)]
+    fn is_gt(self, other: Self) -> bool {
+        self > other
+    }
+    #[inline(always)]
+    fn is_ge(self, other: Self) -> bool {
+        self >= other
+    }
+    #[inline(always)]
+    fn is_eq(self, other: Self) -> bool {
+        self == other
+    }
+    #[inline(always)]
+    fn select(mask: bool, a: Self, b: Self) -> Self {
+        if mask {
+            a
+        } else {
+            b
+        }
+    }
+    #[inline(always)]
+    fn branch<R: Select<Self>>(
+        mask: bool,
+        then: impl FnOnce() -> R,
+        otherwise: impl FnOnce() -> R,
+    ) -> R {
+        if mask {
+            then()
+        } else {
+            otherwise()
+        }
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -110,18 +269,56 @@ impl Scalar for f64 {
 
 #[cfg(feature = "derivatives")]
 mod dual {
-    use super::Scalar;
+    use super::{Scalar, Select};
     use nalgebra::SVector;
     use num_dual::{Derivative, DualNum, DualSVec64};
 
     impl<const N: usize> Scalar for DualSVec64<N> {
+        type Mask = bool;
+
         #[inline(always)]
         fn cst(x: f64) -> Self {
             DualSVec64::from_re(x)
         }
         #[inline(always)]
-        fn re(self) -> f64 {
-            self.re
+        fn is_lt(self, other: Self) -> bool {
+            self.re < other.re
+        }
+        #[inline(always)]
+        fn is_le(self, other: Self) -> bool {
+            self.re <= other.re
+        }
+        #[inline(always)]
+        fn is_gt(self, other: Self) -> bool {
+            self.re > other.re
+        }
+        #[inline(always)]
+        fn is_ge(self, other: Self) -> bool {
+            self.re >= other.re
+        }
+        #[inline(always)]
+        fn is_eq(self, other: Self) -> bool {
+            self.re == other.re
+        }
+        #[inline(always)]
+        fn select(mask: bool, a: Self, b: Self) -> Self {
+            if mask {
+                a
+            } else {
+                b
+            }
+        }
+        #[inline(always)]
+        fn branch<R: Select<Self>>(
+            mask: bool,
+            then: impl FnOnce() -> R,
+            otherwise: impl FnOnce() -> R,
+        ) -> R {
+            if mask {
+                then()
+            } else {
+                otherwise()
+            }
         }
         #[inline(always)]
         fn sqrt(self) -> Self {

@@ -192,22 +192,26 @@ impl<T: Scalar> Slip<T> {
         let ca = tire.cornering_stiffness();
         let (stress_direction, d) = T::unit(cs * sx, ca * sy);
         let (sliding_direction, slip_norm) = T::unit(sx, sy);
-        let (sx_rolling, sy_rolling, slip_modulus) = if one_minus.re() > 0.0 {
-            // One division for the three quotients (`one_minus >= 2^-53`: no overflow).
-            let inv = T::cst(1.0) / one_minus;
-            (sx * inv, sy * inv, d * inv)
-        } else {
-            let lateral = if sy.re() == 0.0 {
-                0.0
-            } else {
-                f64::INFINITY.copysign(sy.re())
-            };
-            (
-                T::cst(f64::INFINITY),
-                T::cst(lateral),
-                T::cst(f64::INFINITY),
-            )
-        };
+        let zero = T::cst(0.0);
+        let (sx_rolling, sy_rolling, slip_modulus) = T::branch(
+            one_minus.is_gt(zero),
+            || {
+                // One division for the three quotients (`one_minus >= 2^-53`: no overflow).
+                let inv = T::cst(1.0) / one_minus;
+                (sx * inv, sy * inv, d * inv)
+            },
+            || {
+                // At lock: infinite gradients, the lateral one with the sign of `sy`
+                // (zero straight ahead).
+                let inf = T::cst(f64::INFINITY);
+                let lateral = T::branch(
+                    sy.is_eq(zero),
+                    || zero,
+                    || T::select(sy.is_lt(zero), -inf, inf),
+                );
+                (inf, lateral, inf)
+            },
+        );
         Self {
             sx,
             sy,
@@ -231,10 +235,10 @@ impl<T: Scalar> Slip<T> {
         v * self.cos_alpha * self.slip_norm
     }
 
-    /// Whether the wheel is locked (`sx = 1`).
+    /// Whether the wheel is locked (`sx = 1`); lane by lane for lanes.
     #[must_use]
-    pub fn is_locked(&self) -> bool {
-        self.sx.re() >= 1.0
+    pub fn is_locked(&self) -> T::Mask {
+        self.sx.is_ge(T::cst(1.0))
     }
 }
 

@@ -98,14 +98,14 @@ impl HsriNbs1 {
 
 impl Kernel for HsriNbs1 {
     #[inline(always)]
-    fn forces<T: Scalar>(
+    fn forces_with<T: Scalar, const MOMENT: bool>(
         &self,
         tire: &impl TireValues<T>,
         slip: &Slip<T>,
         fz: T,
         v: T,
     ) -> Forces<T> {
-        self.contact_of(tire, slip, fz, v).forces()
+        self.contact_of(tire, slip, fz, v).forces_with::<MOMENT>()
     }
 }
 

@@ -55,6 +55,15 @@ pub trait RegionValue<T: Scalar = f64> {
     /// The closed-form integrals over the span (zero for an empty region).
     fn integral(&self) -> RegionForces<T>;
 
+    /// [`integral`](RegionValue::integral), and without `MOMENT` only its forces: the
+    /// moment is then not computed and left zero. By default the whole integral (a
+    /// region whose moment is plain arithmetic, which the compiler drops when unused);
+    /// a region whose moment needs the overflow-safe product implements it.
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        self.integral()
+    }
+
     /// The field at `xi` \[length\] (meaningful inside the span).
     fn field(&self, xi: T) -> TreadPoint<T>;
 }
@@ -63,33 +72,45 @@ pub trait RegionValue<T: Scalar = f64> {
 /// [`RegionValue`]s.
 pub trait Regions<T: Scalar = f64> {
     /// The sum of the regions' integrals.
-    fn total(&self) -> RegionForces<T>;
+    fn total(&self) -> RegionForces<T> {
+        self.total_with::<true>()
+    }
+
+    /// The sum of the regions' [`integral_with`](RegionValue::integral_with) (without
+    /// `MOMENT`: the forces only, the moment left zero).
+    fn total_with<const MOMENT: bool>(&self) -> RegionForces<T>;
 
     /// The kind and field of the region that holds `xi` on a contact of length `l`:
     /// the first non-empty one whose span ends after `xi` (`xi < end L`), else (at the
-    /// exit) the last non-empty one.
-    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>);
+    /// exit) the last non-empty one. One point at a time (a number type whose
+    /// comparisons give a `bool`): the kind of region is not a lane value.
+    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>)
+    where
+        T: Scalar<Mask = bool>;
 }
 
 /// Whether `span` is non-empty and ends after `xi` (contact length `l`).
 #[inline(always)]
-fn holds<T: Scalar>(span: (T, T), l: T, xi: T) -> bool {
-    span.0.re() < span.1.re() && xi.re() < (span.1 * l).re()
+fn holds<T: Scalar>(span: (T, T), l: T, xi: T) -> T::Mask {
+    span.0.is_lt(span.1) & xi.is_lt(span.1 * l)
 }
 
 /// Whether `span` is non-empty.
 #[inline(always)]
-fn non_empty<T: Scalar>(span: (T, T)) -> bool {
-    span.0.re() < span.1.re()
+fn non_empty<T: Scalar>(span: (T, T)) -> T::Mask {
+    span.0.is_lt(span.1)
 }
 
 impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>> Regions<T> for (A, B) {
     #[inline(always)]
-    fn total(&self) -> RegionForces<T> {
-        self.0.integral() + self.1.integral()
+    fn total_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        self.0.integral_with::<MOMENT>() + self.1.integral_with::<MOMENT>()
     }
 
-    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>) {
+    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>)
+    where
+        T: Scalar<Mask = bool>,
+    {
         if holds(self.0.span(), l, xi) || !non_empty(self.1.span()) {
             (A::REGION, self.0.field(xi))
         } else {
@@ -100,11 +121,16 @@ impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>> Regions<T> for (A, B) {
 
 impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>, C: RegionValue<T>> Regions<T> for (A, B, C) {
     #[inline(always)]
-    fn total(&self) -> RegionForces<T> {
-        self.0.integral() + self.1.integral() + self.2.integral()
+    fn total_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        self.0.integral_with::<MOMENT>()
+            + self.1.integral_with::<MOMENT>()
+            + self.2.integral_with::<MOMENT>()
     }
 
-    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>) {
+    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>)
+    where
+        T: Scalar<Mask = bool>,
+    {
         let (a, b, c) = (self.0.span(), self.1.span(), self.2.span());
         if holds(a, l, xi) || !(non_empty(b) || non_empty(c)) {
             (A::REGION, self.0.field(xi))
@@ -193,11 +219,23 @@ impl<T: Scalar, R: Regions<T>> Contact<R, T> {
     #[inline(always)]
     #[must_use]
     pub fn forces(&self) -> Forces<T> {
-        let f = self.regions.total();
+        self.forces_with::<true>()
+    }
+
+    /// [`forces`](Contact::forces), and without `MOMENT` only the forces and limits:
+    /// no moment term is computed and `mz` is `None`.
+    #[inline(always)]
+    #[must_use]
+    pub fn forces_with<const MOMENT: bool>(&self) -> Forces<T> {
+        let f = self.regions.total_with::<MOMENT>();
         Forces {
             fx: f.fx,
             fy: f.fy,
-            mz: self.carcass.map(|c| f.mz + c.moment(f.fx, f.fy)),
+            mz: if MOMENT {
+                self.carcass.map(|c| f.mz + c.moment(f.fx, f.fy))
+            } else {
+                None
+            },
             adhesion_limit: self.adhesion_limit,
             transition_limit: self.transition_limit,
         }

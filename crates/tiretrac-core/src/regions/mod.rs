@@ -97,16 +97,28 @@ pub fn safe_product(factors: &[f64]) -> f64 {
     if factors.contains(&0.0) {
         return 0.0;
     }
+    scaled_product(factors.iter().copied())
+}
+
+/// [`safe_product`] of the factors `factors` yields (one lane of a lane product).
+pub(crate) fn safe_product_of(factors: impl Iterator<Item = f64> + Clone) -> f64 {
+    let naive = factors.clone().fold(1.0, |p, f| p * f);
+    if naive.is_finite() && naive != 0.0 {
+        return naive;
+    }
+    if factors.clone().any(|f| f == 0.0) {
+        return 0.0;
+    }
     scaled_product(factors)
 }
 
 /// [`safe_product`] with mantissas and binary exponents kept apart (no factor is zero).
 #[cold]
 #[inline(never)]
-fn scaled_product(factors: &[f64]) -> f64 {
+fn scaled_product(factors: impl Iterator<Item = f64>) -> f64 {
     let mut mantissa = 1.0;
     let mut exponent: i32 = 0;
-    for &f in factors {
+    for f in factors {
         if f == 0.0 {
             return 0.0;
         }
@@ -135,22 +147,35 @@ pub fn adhesion_region<T: Scalar>(
     slip: &Slip<T>,
     limit: AdhesionLimit<T>,
 ) -> RegionForces<T> {
+    adhesion_region_with::<T, true>(tire, slip, limit)
+}
+
+/// [`adhesion_region`]; without `MOMENT` the forces only (moment not computed, zero).
+#[inline(always)]
+pub(crate) fn adhesion_region_with<T: Scalar, const MOMENT: bool>(
+    tire: &impl TireValues<T>,
+    slip: &Slip<T>,
+    limit: AdhesionLimit<T>,
+) -> RegionForces<T> {
     let a = limit.fraction;
-    if a.re() <= 0.0 {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (kx, ky) = tread_stiffness(tire);
-    let (ex, ey) = slip.stress_direction;
-    let qa = limit.stress;
-    let one = T::cst(1.0);
-    let f = l * -0.5 * qa * a;
-    RegionForces {
-        fx: f * ex,
-        fy: f * ey,
-        mz: -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
-            - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a]),
-    }
+    T::branch(a.is_le(T::cst(0.0)), RegionForces::zero, || {
+        let l = tire.contact_length();
+        let (kx, ky) = tread_stiffness(tire);
+        let (ex, ey) = slip.stress_direction;
+        let qa = limit.stress;
+        let one = T::cst(1.0);
+        let f = l * -0.5 * qa * a;
+        RegionForces {
+            fx: f * ex,
+            fy: f * ey,
+            mz: if MOMENT {
+                -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
+                    - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a])
+            } else {
+                T::cst(0.0)
+            },
+        }
+    })
 }
 
 /// Sliding region `xi_a < xi <= L` with the tread displacement frozen at its
@@ -170,20 +195,19 @@ pub fn frozen_sliding_region<T: Scalar>(
     limit: AdhesionLimit<T>,
 ) -> RegionForces<T> {
     let a = limit.fraction;
-    if a.re() >= 1.0 {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (kx, ky) = tread_stiffness(tire);
-    let (ex, ey) = slip.stress_direction;
-    let qa = limit.stress;
-    let (ua, va) = (qa * ex / kx, qa * ey / ky);
-    let len = l * (T::cst(1.0) - a);
-    RegionForces {
-        fx: -qa * ex * len,
-        fy: -qa * ey * len,
-        mz: qa * len * (ey * (l * 0.5 * a + ua) - ex * va),
-    }
+    T::branch(a.is_ge(T::cst(1.0)), RegionForces::zero, || {
+        let l = tire.contact_length();
+        let (kx, ky) = tread_stiffness(tire);
+        let (ex, ey) = slip.stress_direction;
+        let qa = limit.stress;
+        let (ua, va) = (qa * ex / kx, qa * ey / ky);
+        let len = l * (T::cst(1.0) - a);
+        RegionForces {
+            fx: -qa * ex * len,
+            fy: -qa * ey * len,
+            mz: qa * len * (ey * (l * 0.5 * a + ua) - ex * va),
+        }
+    })
 }
 
 /// Fully developed sliding region `xi_0 <= xi <= L` with a sliding stress proportional
@@ -208,21 +232,36 @@ pub fn sliding_region<T: Scalar>(
     friction: (T, T),
     start: T,
 ) -> RegionForces<T> {
-    if start.re() >= 1.0 {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (kx, ky) = tread_stiffness(tire);
-    let (mx, my) = friction;
-    let one = T::cst(1.0);
-    let load = one - pressure.moment0(start);
-    let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
-    let sq = pressure.square_integral(one) - pressure.square_integral(start);
-    RegionForces {
-        fx: -fz * mx * load,
-        fy: -fz * my * load,
-        mz: -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq]),
-    }
+    sliding_region_with::<T, true>(tire, pressure, fz, friction, start)
+}
+
+/// [`sliding_region`]; without `MOMENT` the forces only (moment not computed, zero).
+#[inline(always)]
+pub(crate) fn sliding_region_with<T: Scalar, const MOMENT: bool>(
+    tire: &impl TireValues<T>,
+    pressure: Pressure,
+    fz: T,
+    friction: (T, T),
+    start: T,
+) -> RegionForces<T> {
+    T::branch(start.is_ge(T::cst(1.0)), RegionForces::zero, || {
+        let l = tire.contact_length();
+        let (kx, ky) = tread_stiffness(tire);
+        let (mx, my) = friction;
+        let one = T::cst(1.0);
+        let load = one - pressure.moment0(start);
+        RegionForces {
+            fx: -fz * mx * load,
+            fy: -fz * my * load,
+            mz: if MOMENT {
+                let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
+                let sq = pressure.square_integral(one) - pressure.square_integral(start);
+                -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq])
+            } else {
+                T::cst(0.0)
+            },
+        }
+    })
 }
 
 /// The adhesion region `0 <= xi <= xi_a` as a value: the tread tip sticks to the road,
@@ -249,6 +288,11 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Adhesion<'_, T, P> {
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
         adhesion_region(self.tire, &self.slip, self.limit)
+    }
+
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        adhesion_region_with::<T, MOMENT>(self.tire, &self.slip, self.limit)
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
@@ -324,6 +368,17 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
         sliding_region(self.tire, self.pressure, self.fz, self.friction, self.start)
+    }
+
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        sliding_region_with::<T, MOMENT>(
+            self.tire,
+            self.pressure,
+            self.fz,
+            self.friction,
+            self.start,
+        )
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {

@@ -142,23 +142,31 @@ pub fn transition_limit<T: Scalar>(
     slip: &Slip<T>,
 ) -> T {
     let h = slip.slip_norm;
-    if h.re() <= 0.0 {
-        // No slip velocity: nothing slides anywhere.
-        return T::cst(1.0);
-    }
-    let one = T::cst(1.0);
+    let (zero, one) = (T::cst(0.0), T::cst(1.0));
     let one_minus = one - slip.sx;
-    if one_minus.re() <= 0.0 {
-        return T::cst(0.0);
-    }
-    let compliance = one / tire.braking_stiffness() + one / tire.cornering_stiffness();
-    // Multiply the finite factors first: 0 * finite stays 0, an overflow gives +inf (no NaN).
-    let r = mu * fz * one_minus * compliance;
-    let s = match pressure {
-        Pressure::Uniform => r / (h * 2.0),
-        Pressure::Parabolic => one - h / (r * 3.0),
-    };
-    s.clamp(0.0, 1.0)
+    T::branch(
+        h.is_le(zero),
+        // No slip velocity: nothing slides anywhere.
+        || one,
+        || {
+            T::branch(
+                one_minus.is_le(zero),
+                || zero,
+                || {
+                    let compliance =
+                        one / tire.braking_stiffness() + one / tire.cornering_stiffness();
+                    // Multiply the finite factors first: 0 * finite stays 0, an overflow
+                    // gives +inf (no NaN).
+                    let r = mu * fz * one_minus * compliance;
+                    let s = match pressure {
+                        Pressure::Uniform => r / (h * 2.0),
+                        Pressure::Parabolic => one - h / (r * 3.0),
+                    };
+                    s.clamp(0.0, 1.0)
+                },
+            )
+        },
+    )
 }
 
 /// Transition region `start <= t <= end` with displacements (and so stresses) varying
@@ -182,28 +190,45 @@ pub fn linear_transition_region<T: Scalar>(
     q_start: (T, T),
     q_end: (T, T),
 ) -> RegionForces<T> {
-    if end.re() <= start.re() {
-        return RegionForces::zero();
-    }
-    let h = end - start;
-    let l = tire.contact_length();
-    let (kx, ky) = tread_stiffness(tire);
-    let product =
-        |f1: T, f2: T, g1: T, g2: T| h * (f1 * 2.0 * g1 + f1 * g2 + f2 * g1 + f2 * 2.0 * g2) / 6.0;
-    let (x1, y1) = q_start;
-    let (x2, y2) = q_end;
-    let half = T::cst(0.5);
-    let arm = product(half - start, half - end, y1, y2);
-    // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_product`).
-    let one = T::cst(1.0);
-    let c = one / kx - one / ky;
-    let term = |f: T, g: T, weight: f64| T::product(&[l, c, f, g, h * weight / 6.0]);
-    let compliance = term(x1, y1, 2.0) + term(x1, y2, 1.0) + term(x2, y1, 1.0) + term(x2, y2, 2.0);
-    RegionForces {
-        fx: l * -0.5 * h * (x1 + x2),
-        fy: l * -0.5 * h * (y1 + y2),
-        mz: -l * l * arm + compliance,
-    }
+    linear_transition_region_with::<T, true>(tire, start, end, q_start, q_end)
+}
+
+/// [`linear_transition_region`]; without `MOMENT` the forces only (moment not
+/// computed, zero).
+#[inline]
+pub(crate) fn linear_transition_region_with<T: Scalar, const MOMENT: bool>(
+    tire: &impl TireValues<T>,
+    start: T,
+    end: T,
+    q_start: (T, T),
+    q_end: (T, T),
+) -> RegionForces<T> {
+    T::branch(end.is_le(start), RegionForces::zero, || {
+        let h = end - start;
+        let l = tire.contact_length();
+        let (x1, y1) = q_start;
+        let (x2, y2) = q_end;
+        let moment = || {
+            let (kx, ky) = tread_stiffness(tire);
+            let product = |f1: T, f2: T, g1: T, g2: T| {
+                h * (f1 * 2.0 * g1 + f1 * g2 + f2 * g1 + f2 * 2.0 * g2) / 6.0
+            };
+            let half = T::cst(0.5);
+            let arm = product(half - start, half - end, y1, y2);
+            // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_product`).
+            let one = T::cst(1.0);
+            let c = one / kx - one / ky;
+            let term = |f: T, g: T, weight: f64| T::product(&[l, c, f, g, h * weight / 6.0]);
+            let compliance =
+                term(x1, y1, 2.0) + term(x1, y2, 1.0) + term(x2, y1, 1.0) + term(x2, y2, 2.0);
+            -l * l * arm + compliance
+        };
+        RegionForces {
+            fx: l * -0.5 * h * (x1 + x2),
+            fy: l * -0.5 * h * (y1 + y2),
+            mz: if MOMENT { moment() } else { T::cst(0.0) },
+        }
+    })
 }
 
 /// HSRI-NBS-II's transition region as a value: line loads (and the elastic
@@ -234,6 +259,17 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> 
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
         linear_transition_region(self.tire, self.start, self.end, self.q_start, self.q_end)
+    }
+
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        linear_transition_region_with::<T, MOMENT>(
+            self.tire,
+            self.start,
+            self.end,
+            self.q_start,
+            self.q_end,
+        )
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
@@ -278,6 +314,19 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, 
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
         parabolic_transition_region(
+            self.tire,
+            self.pressure,
+            self.fz,
+            self.friction,
+            self.q_start,
+            self.start,
+            self.end,
+        )
+    }
+
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        parabolic_transition_region_with::<T, MOMENT>(
             self.tire,
             self.pressure,
             self.fz,
@@ -370,32 +419,49 @@ pub fn parabolic_transition_region<T: Scalar>(
     start: T,
     end: T,
 ) -> RegionForces<T> {
-    if end.re() <= start.re() {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (kx, ky) = tread_stiffness(tire);
-    let (mx, my) = friction;
-    let load = fz / l;
-    let n_start = load * pressure.shape(start);
-    let (dx, dy) = (q_start.0 - n_start * mx, q_start.1 - n_start * my);
-    let (w0, w1, w2, pw) = exit_anchored_integrals(pressure, start, end);
-    let p0 = pressure.moment0(end) - pressure.moment0(start);
-    let p1 = pressure.moment1(end) - pressure.moment1(start);
-    let sq = pressure.square_integral(end) - pressure.square_integral(start);
-    let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
-    // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_product`).
-    let one = T::cst(1.0);
-    let c = one / kx - one / ky;
-    let compliance = T::product(&[l, c, load, load, mx, my, sq])
-        + T::product(&[l, c, load, mx, dy, pw])
-        + T::product(&[l, c, load, my, dx, pw])
-        + T::product(&[l, c, dx, dy, w2]);
-    RegionForces {
-        fx: -(fz * mx * p0 + l * dx * w0),
-        fy: -(fz * my * p0 + l * dy * w0),
-        mz: -l * l * arm + compliance,
-    }
+    parabolic_transition_region_with::<T, true>(tire, pressure, fz, friction, q_start, start, end)
+}
+
+/// [`parabolic_transition_region`]; without `MOMENT` the forces only (moment not
+/// computed, zero).
+#[inline]
+pub(crate) fn parabolic_transition_region_with<T: Scalar, const MOMENT: bool>(
+    tire: &impl TireValues<T>,
+    pressure: Pressure,
+    fz: T,
+    friction: (T, T),
+    q_start: (T, T),
+    start: T,
+    end: T,
+) -> RegionForces<T> {
+    T::branch(end.is_le(start), RegionForces::zero, || {
+        let l = tire.contact_length();
+        let (mx, my) = friction;
+        let load = fz / l;
+        let n_start = load * pressure.shape(start);
+        let (dx, dy) = (q_start.0 - n_start * mx, q_start.1 - n_start * my);
+        let (w0, w1, w2, pw) = exit_anchored_integrals(pressure, start, end);
+        let p0 = pressure.moment0(end) - pressure.moment0(start);
+        let moment = || {
+            let (kx, ky) = tread_stiffness(tire);
+            let p1 = pressure.moment1(end) - pressure.moment1(start);
+            let sq = pressure.square_integral(end) - pressure.square_integral(start);
+            let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
+            // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_product`).
+            let one = T::cst(1.0);
+            let c = one / kx - one / ky;
+            let compliance = T::product(&[l, c, load, load, mx, my, sq])
+                + T::product(&[l, c, load, mx, dy, pw])
+                + T::product(&[l, c, load, my, dx, pw])
+                + T::product(&[l, c, dx, dy, w2]);
+            -l * l * arm + compliance
+        };
+        RegionForces {
+            fx: -(fz * mx * p0 + l * dx * w0),
+            fy: -(fz * my * p0 + l * dy * w0),
+            mz: if MOMENT { moment() } else { T::cst(0.0) },
+        }
+    })
 }
 
 /// The three contact regions of HSRI-NBS-II/III at one operating point: limits and

@@ -1,0 +1,501 @@
+//! The lane block kernel: one block of staged points, `N` at a time, through the model's
+//! generic physics ([`Kernel::forces_with`]) in [`Lanes<N>`].
+//!
+//! Per vector of `N` points: the domain test of every lane ([`in_domain`], the fast path
+//! of [`OperatingPoint::check`](crate::OperatingPoint::check)); lanes outside it, off
+//! the ground (`Fz = 0`) or past the block's end are replaced by a lane that is in
+//! contact (so they cannot send the others down a rare branch) and get their result
+//! apart: an invalid point the error of the scalar
+//! [`evaluate`](TractionModel::evaluate) (so the batch reports the same
+//! `BatchError::Point { index, error }` under both `OnInvalid` policies), a point off
+//! the ground [`Traction::no_contact`]. Then [`Slip::of`] and the model's forces in
+//! lanes, the overflow test per lane (the scalar path's
+//! [`DomainError::Overflow`](crate::DomainError::Overflow)), the mode from the limits
+//! and the stores.
+
+use crate::batch::{drive, BatchSummary, Inputs, OnInvalid, Outputs, Staged, StagedOut, BLOCK};
+use crate::error::BatchError;
+use crate::kernel::Kernel;
+use crate::model::{overflow, TractionModel};
+use crate::operating::in_domain;
+use crate::slip::Slip;
+use crate::traction::{Traction, TractionMode};
+
+use super::{LaneTire, Lanes};
+
+/// One block of staged points (`m <= BLOCK` of them) through the lane kernel of `model`,
+/// `N` points at a time, into `results` (failing points recorded with
+/// [`StagedOut::fail`]). With `MOMENT` the moment is computed (for a model that has
+/// one), without it `mz` is not computed and its staged values are NaN.
+///
+/// Every staged value equals the scalar [`evaluate`](TractionModel::evaluate)'s for that
+/// point, bit for bit, and every failing point has its error; without `MOMENT` a point
+/// whose moment alone would be beyond the floating-point range is not an error (its
+/// moment is not computed).
+///
+/// Always inlined: inside a function compiled with wider vector instructions (AVX2,
+/// AVX-512 target features) the lane loops are vectorised at that width.
+#[inline(always)]
+pub(crate) fn lane_block<M: Kernel + ?Sized, const N: usize, const MOMENT: bool>(
+    model: &M,
+    staged: &Staged,
+    m: usize,
+    results: &mut StagedOut,
+) {
+    let m = m.min(BLOCK);
+    let tire = LaneTire(model.tire());
+    let has_moment = model.has_aligning_moment();
+    let mut j = 0;
+    while j < m {
+        let lanes = N.min(m - j);
+        let at = |a: &[f64; BLOCK], i: usize| a[(j + i) % BLOCK];
+        let point = |i: usize| {
+            (
+                at(&staged.sx, i),
+                at(&staged.alpha, i),
+                at(&staged.fz, i),
+                at(&staged.v, i),
+            )
+        };
+        let valid: [bool; N] = core::array::from_fn(|i| {
+            let (sx, alpha, fz, v) = point(i);
+            i < lanes && in_domain(sx, alpha, fz, v)
+        });
+        let contact: [bool; N] = core::array::from_fn(|i| valid[i] & (at(&staged.fz, i) != 0.0));
+        // A lane in contact stands in for the others (if there is none, no lane is
+        // computed).
+        let Some(stand_in) = contact.iter().position(|&c| c) else {
+            for (i, &valid) in valid.iter().enumerate().take(lanes) {
+                finish_apart(model, staged, results, j + i, valid, has_moment);
+            }
+            j += N;
+            continue;
+        };
+        let input = |i: usize| point(if contact[i] { i } else { stand_in });
+        let sx = Lanes(core::array::from_fn(|i| input(i).0));
+        let alpha = Lanes(core::array::from_fn(|i| input(i).1));
+        let fz = Lanes(core::array::from_fn(|i| input(i).2));
+        let v = Lanes(core::array::from_fn(|i| input(i).3));
+        let slip = Slip::of(sx, alpha, &tire);
+        let f = model.forces_with::<Lanes<N>, MOMENT>(&tire, &slip, fz, v);
+        let mz = f.mz.unwrap_or(Lanes::splat(f64::NAN));
+        let mode: [u8; N] = core::array::from_fn(|i| {
+            TractionMode::from_limits(f.adhesion_limit.0[i], f.transition_limit.0[i]).code()
+        });
+        let finite: [bool; N] = core::array::from_fn(|i| {
+            f.fx.0[i].is_finite()
+                & f.fy.0[i].is_finite()
+                & (mz.0[i].is_finite() | !(MOMENT & has_moment))
+        });
+        for i in 0..lanes {
+            let k = (j + i) % BLOCK;
+            if !contact[i] {
+                finish_apart(model, staged, results, k, valid[i], has_moment);
+                continue;
+            }
+            if !finite[i] {
+                // Beyond the floating-point range: the typed error, as `evaluate` gives.
+                results.fail(k, overflow(model.name()));
+                continue;
+            }
+            results.fx[k] = f.fx.0[i];
+            results.fy[k] = f.fy.0[i];
+            results.mz[k] = mz.0[i];
+            results.adhesion_limit[k] = f.adhesion_limit.0[i];
+            results.transition_limit[k] = f.transition_limit.0[i];
+            results.mode[k] = mode[i];
+        }
+        j += N;
+    }
+}
+
+/// Point `k` of the block outside the lane computation: off the ground (valid, `Fz = 0`)
+/// [`Traction::no_contact`]; otherwise the scalar [`evaluate`](TractionModel::evaluate)
+/// names its error.
+#[inline(never)]
+fn finish_apart<M: TractionModel + ?Sized>(
+    model: &M,
+    staged: &Staged,
+    results: &mut StagedOut,
+    k: usize,
+    valid: bool,
+    has_moment: bool,
+) {
+    if valid {
+        results.set(k, &Traction::no_contact(has_moment));
+        return;
+    }
+    match model.evaluate(&staged.point(k)) {
+        Ok(t) => results.set(k, &t),
+        Err(e) => results.fail(k, e),
+    }
+}
+
+/// The slice API through the lane kernel at width `N`, compiled for the caller's target
+/// features: the same inputs, outputs, [`OnInvalid`] policy, errors and (bit-identical)
+/// results as [`EvaluateSlices::evaluate_slices`](crate::EvaluateSlices::evaluate_slices),
+/// except that without an `mz` output no moment is computed (so a point whose moment
+/// alone would overflow is not an error there).
+///
+/// # Errors
+/// As [`EvaluateSlices::evaluate_slices`](crate::EvaluateSlices::evaluate_slices).
+pub fn evaluate_slices_lanes<M: Kernel + ?Sized, const N: usize>(
+    model: &M,
+    inputs: &Inputs<'_>,
+    out: &mut Outputs<'_>,
+    on_invalid: OnInvalid,
+) -> Result<BatchSummary, BatchError> {
+    if out.mz.is_some() {
+        drive(inputs, out, on_invalid, |staged, m, results| {
+            lane_block_out_of_line::<M, N, true>(model, staged, m, results);
+        })
+    } else {
+        drive(inputs, out, on_invalid, |staged, m, results| {
+            lane_block_out_of_line::<M, N, false>(model, staged, m, results);
+        })
+    }
+}
+
+/// [`lane_block`] as a function of its own (its reference arguments known not to
+/// alias, so the tire's constants stay in registers across the stores).
+#[inline(never)]
+fn lane_block_out_of_line<M: Kernel + ?Sized, const N: usize, const MOMENT: bool>(
+    model: &M,
+    staged: &Staged,
+    m: usize,
+    results: &mut StagedOut,
+) {
+    lane_block::<M, N, MOMENT>(model, staged, m, results);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::batch::{Column, INVALID_MODE};
+    use crate::kernel::Forces;
+    use crate::{AnyModel, Error, OperatingPoint, Pressure, TireParams, MODEL_NAMES};
+    use core::f64::consts::FRAC_PI_2;
+    use proptest::prelude::*;
+
+    /// Every model of the registry (Goodyear with both pressures) for `tire`.
+    fn models(tire: TireParams) -> Vec<AnyModel> {
+        let mut v: Vec<AnyModel> = MODEL_NAMES
+            .iter()
+            .filter_map(|n| AnyModel::from_name(n, tire))
+            .collect();
+        v.push(AnyModel::Goodyear(crate::Goodyear::with_pressure(
+            tire,
+            Pressure::Uniform,
+        )));
+        v
+    }
+
+    /// Tires: the report's, its SI twin, a rigid carcass, and the extreme tire of the
+    /// regions' overflow tests (compliance terms beyond `f64`, rescaled products).
+    fn tires() -> Vec<TireParams> {
+        let fr = TireParams::fr70_14();
+        let mut d = *fr.data();
+        d.contact_length = 8.400_305_275_475_292e82;
+        d.cornering_stiffness = 6.012_778_649_486_623e-100;
+        let extreme = TireParams::new(d).unwrap();
+        let mut d = *fr.data();
+        d.braking_stiffness = 1e100;
+        d.contact_length = 1e-100;
+        let stiff = TireParams::new(d).unwrap();
+        vec![
+            fr,
+            TireParams::fr70_14_si(),
+            fr.with_rigid_carcass(),
+            extreme,
+            stiff,
+        ]
+    }
+
+    /// Points of every mode, the lock, zero slip, `Fz = 0`, points outside the domain
+    /// and near-overflow loads; in grid order and scrambled (so that the lanes of one
+    /// vector take different branches).
+    fn grid() -> Vec<OperatingPoint> {
+        let mut pts = Vec::new();
+        for i in 0..=16 {
+            let sx = -3.0 + 4.0 * f64::from(i) / 16.0;
+            for sx in [sx, sx * 1e-3, 1.0 - 1e-12 * f64::from(i)] {
+                for j in -6..=6 {
+                    let alpha = f64::from(j) * 85f64.to_radians() / 6.0;
+                    for alpha in [alpha, alpha * 1e-4] {
+                        for fz in [0.0, 300.0, 2500.0] {
+                            for v in [0.0, 40.0, 400.0] {
+                                pts.push(OperatingPoint::new(sx, alpha, fz, v));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        for op in [
+            (f64::NAN, 0.1, 1000.0, 10.0),
+            (1.5, 0.1, 1000.0, 10.0),
+            (0.1, FRAC_PI_2, 1000.0, 10.0),
+            (0.1, -2.0, 1000.0, 10.0),
+            (0.1, 0.1, -1.0, 10.0),
+            (0.1, 0.1, 1000.0, -1.0),
+            (0.1, 0.1, 1e101, 10.0),
+            (0.1, 0.1, f64::INFINITY, 10.0),
+            (-1e100, 0.3, 1e100, 1e100),
+            (0.5, 1.5, 1e100, 1e100),
+            (1.0, 1.5, 1e100, 0.0),
+            (-1e100, 1e-300, 1e100, 0.0),
+            (0.0, 0.0, 1e100, 1e100),
+            (1e-300, -1e-300, 1e100, 1.0),
+        ] {
+            pts.push(OperatingPoint::new(op.0, op.1, op.2, op.3));
+        }
+        // Scrambled copy: a fixed permutation (multiplicative step coprime to the length).
+        let n = pts.len();
+        let step = (0..)
+            .map(|k| 7919 + 2 * k)
+            .find(|s| gcd(*s, n) == 1)
+            .unwrap_or(1);
+        let scrambled: Vec<_> = (0..n).map(|i| pts[(i * step) % n]).collect();
+        pts.extend(scrambled);
+        pts
+    }
+
+    fn gcd(a: usize, b: usize) -> usize {
+        if b == 0 {
+            a
+        } else {
+            gcd(b, a % b)
+        }
+    }
+
+    struct Bufs {
+        fx: Vec<f64>,
+        fy: Vec<f64>,
+        mz: Vec<f64>,
+        a: Vec<f64>,
+        s: Vec<f64>,
+        mode: Vec<u8>,
+    }
+
+    impl Bufs {
+        fn new(n: usize) -> Self {
+            Self {
+                fx: vec![7.0; n],
+                fy: vec![7.0; n],
+                mz: vec![7.0; n],
+                a: vec![7.0; n],
+                s: vec![7.0; n],
+                mode: vec![7; n],
+            }
+        }
+        fn outputs(&mut self, moment: bool) -> Outputs<'_> {
+            Outputs {
+                fx: &mut self.fx,
+                fy: &mut self.fy,
+                mz: moment.then_some(&mut self.mz[..]),
+                adhesion_limit: Some(&mut self.a),
+                transition_limit: Some(&mut self.s),
+                mode: Some(&mut self.mode),
+            }
+        }
+    }
+
+    /// The scalar reference of point `op` without the moment: `evaluate`, except that
+    /// an overflow of the moment alone is no error.
+    fn reference(model: &AnyModel, op: &OperatingPoint, moment: bool) -> Result<Traction, Error> {
+        let r = model.evaluate(op);
+        if moment {
+            return r;
+        }
+        match r {
+            Ok(t) => Ok(Traction { mz: None, ..t }),
+            Err(e) if e == overflow(model.name()) => {
+                let tire = model.tire();
+                let f: Forces = model.forces(tire, &Slip::new(op, tire), op.fz, op.v);
+                let t = f.traction();
+                if t.fx.is_finite() && t.fy.is_finite() {
+                    Ok(Traction { mz: None, ..t })
+                } else {
+                    Err(e)
+                }
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    /// The lane kernel at width `N` against the scalar `evaluate`, point by point, bit
+    /// for bit, with the same errors under both policies.
+    fn compare<const N: usize>(model: &AnyModel, pts: &[OperatingPoint]) -> usize {
+        let n = pts.len();
+        let col = |f: fn(&OperatingPoint) -> f64| pts.iter().map(f).collect::<Vec<_>>();
+        let (sx, al, fz, v) = (col(|p| p.sx), col(|p| p.alpha), col(|p| p.fz), col(|p| p.v));
+        let inputs = Inputs {
+            sx: Column::Slice(&sx),
+            alpha: Column::Slice(&al),
+            fz: Column::Slice(&fz),
+            v: Column::Slice(&v),
+        };
+        let mut checked = 0;
+        for moment in [true, false] {
+            let mut b = Bufs::new(n);
+            let summary = evaluate_slices_lanes::<_, N>(
+                model,
+                &inputs,
+                &mut b.outputs(moment),
+                OnInvalid::Fill,
+            )
+            .unwrap();
+            let mut expected = BatchSummary::default();
+            for (i, op) in pts.iter().enumerate() {
+                let what = || format!("{} N={N} moment={moment} {op:?}", model.name());
+                match reference(model, op, moment) {
+                    Ok(t) => {
+                        assert_eq!(b.fx[i].to_bits(), t.fx.to_bits(), "fx {}", what());
+                        assert_eq!(b.fy[i].to_bits(), t.fy.to_bits(), "fy {}", what());
+                        assert_eq!(b.a[i].to_bits(), t.adhesion_limit.to_bits(), "a {}", what());
+                        assert_eq!(
+                            b.s[i].to_bits(),
+                            t.transition_limit.to_bits(),
+                            "s {}",
+                            what()
+                        );
+                        assert_eq!(b.mode[i], t.mode.code(), "mode {}", what());
+                        match t.mz {
+                            Some(mz) => {
+                                assert_eq!(b.mz[i].to_bits(), mz.to_bits(), "mz {}", what())
+                            }
+                            None if moment => assert!(b.mz[i].is_nan(), "mz {}", what()),
+                            None => assert_eq!(b.mz[i], 7.0, "mz written {}", what()),
+                        }
+                        checked += 1;
+                    }
+                    Err(e) => {
+                        assert!(
+                            b.fx[i].is_nan() && b.fy[i].is_nan() && b.a[i].is_nan(),
+                            "{}",
+                            what()
+                        );
+                        assert_eq!(b.mode[i], INVALID_MODE, "{}", what());
+                        expected.invalid += 1;
+                        expected.first_invalid.get_or_insert((i, e));
+                    }
+                }
+            }
+            assert_eq!(summary, expected, "{}", model.name());
+            // Stop: the first invalid point, as the scalar slice API reports it.
+            let mut b = Bufs::new(n);
+            let stop = evaluate_slices_lanes::<_, N>(
+                model,
+                &inputs,
+                &mut b.outputs(moment),
+                OnInvalid::Stop,
+            );
+            match expected.first_invalid {
+                Some((index, error)) => {
+                    assert_eq!(stop, Err(BatchError::Point { index, error }));
+                }
+                None => assert_eq!(stop, Ok(BatchSummary::default())),
+            }
+        }
+        checked
+    }
+
+    #[test]
+    fn every_model_bit_identical_to_evaluate_on_the_grid() {
+        let pts = grid();
+        let mut checked = 0;
+        for tire in tires() {
+            for m in models(tire) {
+                checked += compare::<4>(&m, &pts);
+                checked += compare::<8>(&m, &pts);
+            }
+        }
+        assert!(checked > 500_000, "{checked}");
+    }
+
+    #[test]
+    fn other_widths_and_partial_vectors() {
+        // Widths that do not divide the block, and batches ending inside a vector.
+        let pts = grid();
+        for m in models(TireParams::fr70_14()) {
+            for len in [0, 1, 3, 5, 63, 64, 65, 130] {
+                compare::<1>(&m, &pts[..len]);
+                compare::<3>(&m, &pts[..len]);
+                compare::<8>(&m, &pts[pts.len() - len..]);
+            }
+        }
+    }
+
+    #[test]
+    fn every_mode_and_the_special_points_occur_in_the_grid() {
+        let pts = grid();
+        for m in models(TireParams::fr70_14()) {
+            let mut seen = [false; 7];
+            for op in &pts {
+                if let Ok(t) = m.evaluate(op) {
+                    seen[usize::from(t.mode.code())] = true;
+                }
+            }
+            let want: &[u8] = match m.name() {
+                "hsri_nbs_2" => &[0, 1, 2, 3, 5, 6],
+                // Parabolic pressure: the transition never reaches the exit with slip.
+                "hsri_nbs_3" => &[0, 1, 3, 4, 5, 6],
+                _ => &[0, 1, 5, 6],
+            };
+            for &k in want {
+                assert!(seen[usize::from(k)], "{} mode {k}", m.name());
+            }
+        }
+        // Near-overflow: some point of the grid overflows on the extreme tire.
+        let extreme = tires()[3];
+        let overflowing = models(extreme)
+            .iter()
+            .flat_map(|m| pts.iter().map(move |op| m.evaluate(op)))
+            .filter(|r| {
+                matches!(
+                    r,
+                    Err(Error::OutOfDomain {
+                        reason: crate::DomainError::Overflow,
+                        ..
+                    })
+                )
+            })
+            .count();
+        assert!(overflowing > 0);
+    }
+
+    fn value(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+        prop_oneof![
+            12 => lo..hi,
+            1 => Just(lo),
+            1 => Just(hi),
+            1 => Just(0.0),
+            1 => prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(hi + 1.0), Just(1e101)],
+        ]
+    }
+
+    fn points() -> impl Strategy<Value = Vec<OperatingPoint>> {
+        proptest::collection::vec(
+            (
+                prop_oneof![4 => value(-3.0, 1.0), 1 => Just(1.0), 1 => -1e6f64..-1.0],
+                value(-FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-9),
+                prop_oneof![4 => value(0.0, 5000.0), 1 => 1e90f64..1e100],
+                value(0.0, 300.0),
+            )
+                .prop_map(|(sx, alpha, fz, v)| OperatingPoint::new(sx, alpha, fz, v)),
+            0..150,
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        #[test]
+        fn random_points_bit_identical(pts in points(), t in 0usize..5) {
+            for m in models(tires()[t]) {
+                compare::<4>(&m, &pts);
+                compare::<8>(&m, &pts);
+            }
+        }
+    }
+}
