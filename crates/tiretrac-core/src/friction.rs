@@ -15,7 +15,13 @@ use crate::scalar::Scalar;
 #[must_use]
 pub fn speed_dependent_friction<T: Scalar>(mu0: T, speed_sensitivity: T, sliding_speed: T) -> T {
     let factor = T::cst(1.0) - speed_sensitivity * sliding_speed;
-    T::branch(factor.is_gt(T::cst(0.0)), || mu0 * factor, || T::cst(0.0))
+    T::branch(
+        factor.is_gt(T::cst(0.0)),
+        #[inline(always)]
+        || mu0 * factor,
+        #[inline(always)]
+        || T::cst(0.0),
+    )
 }
 
 /// Eq. (30) with the tire's own `mu0` and `As`, at sliding speed `sliding_speed`: the

@@ -59,10 +59,12 @@ impl Pressure {
         let (zero, one) = (T::cst(0.0), T::cst(1.0));
         T::branch(
             t.is_ge(zero) & t.is_le(one),
+            #[inline(always)]
             || match self {
                 Pressure::Uniform => one,
                 Pressure::Parabolic => t * 6.0 * (one - t),
             },
+            #[inline(always)]
             || zero,
         )
     }
@@ -135,11 +137,13 @@ impl Pressure {
             Pressure::Uniform => T::branch(
                 (slip_modulus * 2.0).is_le(grip),
                 // Complete adhesion (also without slip): the stress peaks at the exit.
+                #[inline(always)]
                 || AdhesionLimit {
                     fraction: T::cst(1.0),
                     stress: slip_modulus * 2.0 / l,
                 },
                 // 0 <= xi_a < L; at lock |S| = inf and xi_a = 0 with stress mu Fz / L.
+                #[inline(always)]
                 || AdhesionLimit {
                     fraction: grip / (slip_modulus * 2.0),
                     stress: grip / l,
@@ -147,10 +151,12 @@ impl Pressure {
             ),
             Pressure::Parabolic => T::branch(
                 slip_modulus.is_ge(grip * 3.0),
+                #[inline(always)]
                 || AdhesionLimit {
                     fraction: T::cst(0.0),
                     stress: T::cst(0.0),
                 },
+                #[inline(always)]
                 || {
                     let a = T::cst(1.0) - slip_modulus / (grip * 3.0);
                     AdhesionLimit {

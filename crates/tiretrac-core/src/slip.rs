@@ -195,18 +195,22 @@ impl<T: Scalar> Slip<T> {
         let zero = T::cst(0.0);
         let (sx_rolling, sy_rolling, slip_modulus) = T::branch(
             one_minus.is_gt(zero),
+            #[inline(always)]
             || {
                 // One division for the three quotients (`one_minus >= 2^-53`: no overflow).
                 let inv = T::cst(1.0) / one_minus;
                 (sx * inv, sy * inv, d * inv)
             },
+            #[inline(always)]
             || {
                 // At lock: infinite gradients, the lateral one with the sign of `sy`
                 // (zero straight ahead).
                 let inf = T::cst(f64::INFINITY);
                 let lateral = T::branch(
                     sy.is_eq(zero),
+                    #[inline(always)]
                     || zero,
+                    #[inline(always)]
                     || T::select(sy.is_lt(zero), -inf, inf),
                 );
                 (inf, lateral, inf)

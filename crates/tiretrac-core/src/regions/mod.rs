@@ -158,24 +158,29 @@ pub(crate) fn adhesion_region_with<T: Scalar, const MOMENT: bool>(
     limit: AdhesionLimit<T>,
 ) -> RegionForces<T> {
     let a = limit.fraction;
-    T::branch(a.is_le(T::cst(0.0)), RegionForces::zero, || {
-        let l = tire.contact_length();
-        let (kx, ky) = tread_stiffness(tire);
-        let (ex, ey) = slip.stress_direction;
-        let qa = limit.stress;
-        let one = T::cst(1.0);
-        let f = l * -0.5 * qa * a;
-        RegionForces {
-            fx: f * ex,
-            fy: f * ey,
-            mz: if MOMENT {
-                -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
-                    - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a])
-            } else {
-                T::cst(0.0)
-            },
-        }
-    })
+    T::branch(
+        a.is_le(T::cst(0.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (kx, ky) = tread_stiffness(tire);
+            let (ex, ey) = slip.stress_direction;
+            let qa = limit.stress;
+            let one = T::cst(1.0);
+            let f = l * -0.5 * qa * a;
+            RegionForces {
+                fx: f * ex,
+                fy: f * ey,
+                mz: if MOMENT {
+                    -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
+                        - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a])
+                } else {
+                    T::cst(0.0)
+                },
+            }
+        },
+    )
 }
 
 /// Sliding region `xi_a < xi <= L` with the tread displacement frozen at its
@@ -195,19 +200,24 @@ pub fn frozen_sliding_region<T: Scalar>(
     limit: AdhesionLimit<T>,
 ) -> RegionForces<T> {
     let a = limit.fraction;
-    T::branch(a.is_ge(T::cst(1.0)), RegionForces::zero, || {
-        let l = tire.contact_length();
-        let (kx, ky) = tread_stiffness(tire);
-        let (ex, ey) = slip.stress_direction;
-        let qa = limit.stress;
-        let (ua, va) = (qa * ex / kx, qa * ey / ky);
-        let len = l * (T::cst(1.0) - a);
-        RegionForces {
-            fx: -qa * ex * len,
-            fy: -qa * ey * len,
-            mz: qa * len * (ey * (l * 0.5 * a + ua) - ex * va),
-        }
-    })
+    T::branch(
+        a.is_ge(T::cst(1.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (kx, ky) = tread_stiffness(tire);
+            let (ex, ey) = slip.stress_direction;
+            let qa = limit.stress;
+            let (ua, va) = (qa * ex / kx, qa * ey / ky);
+            let len = l * (T::cst(1.0) - a);
+            RegionForces {
+                fx: -qa * ex * len,
+                fy: -qa * ey * len,
+                mz: qa * len * (ey * (l * 0.5 * a + ua) - ex * va),
+            }
+        },
+    )
 }
 
 /// Fully developed sliding region `xi_0 <= xi <= L` with a sliding stress proportional
@@ -244,24 +254,29 @@ pub(crate) fn sliding_region_with<T: Scalar, const MOMENT: bool>(
     friction: (T, T),
     start: T,
 ) -> RegionForces<T> {
-    T::branch(start.is_ge(T::cst(1.0)), RegionForces::zero, || {
-        let l = tire.contact_length();
-        let (kx, ky) = tread_stiffness(tire);
-        let (mx, my) = friction;
-        let one = T::cst(1.0);
-        let load = one - pressure.moment0(start);
-        RegionForces {
-            fx: -fz * mx * load,
-            fy: -fz * my * load,
-            mz: if MOMENT {
-                let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
-                let sq = pressure.square_integral(one) - pressure.square_integral(start);
-                -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq])
-            } else {
-                T::cst(0.0)
-            },
-        }
-    })
+    T::branch(
+        start.is_ge(T::cst(1.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (kx, ky) = tread_stiffness(tire);
+            let (mx, my) = friction;
+            let one = T::cst(1.0);
+            let load = one - pressure.moment0(start);
+            let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
+            let sq = pressure.square_integral(one) - pressure.square_integral(start);
+            RegionForces {
+                fx: -fz * mx * load,
+                fy: -fz * my * load,
+                mz: if MOMENT {
+                    -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq])
+                } else {
+                    T::cst(0.0)
+                },
+            }
+        },
+    )
 }
 
 /// The adhesion region `0 <= xi <= xi_a` as a value: the tread tip sticks to the road,

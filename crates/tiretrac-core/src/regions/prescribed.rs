@@ -41,18 +41,23 @@ pub fn linear_region<T: Scalar>(
     displacement_gradient: (T, T),
     end: T,
 ) -> RegionForces<T> {
-    T::branch(end.is_le(T::cst(0.0)), RegionForces::zero, || {
-        let l = tire.contact_length();
-        let (gx, gy) = stress_gradient;
-        let (du, dv) = displacement_gradient;
-        let a2 = end * end;
-        let a3 = a2 * end;
-        RegionForces {
-            fx: gx * -0.5 * a2,
-            fy: gy * -0.5 * a2,
-            mz: -gy * l * (a2 * 0.25 - a3 / 3.0) + (du * gy - dv * gx) * l * a3 / 3.0,
-        }
-    })
+    T::branch(
+        end.is_le(T::cst(0.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (gx, gy) = stress_gradient;
+            let (du, dv) = displacement_gradient;
+            let a2 = end * end;
+            let a3 = a2 * end;
+            RegionForces {
+                fx: gx * -0.5 * a2,
+                fy: gy * -0.5 * a2,
+                mz: -gy * l * (a2 * 0.25 - a3 / 3.0) + (du * gy - dv * gx) * l * a3 / 3.0,
+            }
+        },
+    )
 }
 
 /// Sliding region `t0 = xi_0/L <= t <= 1` with line loads `w q = (Fz/L) p(t) (m_x, m_y)`
@@ -75,20 +80,25 @@ pub fn relaxing_sliding_region<T: Scalar>(
     start: T,
     start_displacement: (T, T),
 ) -> RegionForces<T> {
-    T::branch(start.is_ge(T::cst(1.0)), RegionForces::zero, || {
-        let l = tire.contact_length();
-        let (mx, my) = friction;
-        let (u0, v0) = start_displacement;
-        let one = T::cst(1.0);
-        let p0 = one - pressure.moment0(start);
-        let p1 = pressure.moment1(one) - pressure.moment1(start);
-        let mean_profile = (p0 - p1) / (one - start);
-        RegionForces {
-            fx: -fz * mx * p0,
-            fy: -fz * my * p0,
-            mz: -fz * my * l * (p0 * 0.5 - p1) + fz * (u0 * my - v0 * mx) * mean_profile,
-        }
-    })
+    T::branch(
+        start.is_ge(T::cst(1.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (mx, my) = friction;
+            let (u0, v0) = start_displacement;
+            let one = T::cst(1.0);
+            let p0 = one - pressure.moment0(start);
+            let p1 = pressure.moment1(one) - pressure.moment1(start);
+            let mean_profile = (p0 - p1) / (one - start);
+            RegionForces {
+                fx: -fz * mx * p0,
+                fy: -fz * my * p0,
+                mz: -fz * my * l * (p0 * 0.5 - p1) + fz * (u0 * my - v0 * mx) * mean_profile,
+            }
+        },
+    )
 }
 
 /// [`linear_region`] as a value (Sakai's adhesion region, eq. 110, 114): line loads

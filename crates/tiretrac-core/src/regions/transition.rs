@@ -147,11 +147,15 @@ pub fn transition_limit<T: Scalar>(
     T::branch(
         h.is_le(zero),
         // No slip velocity: nothing slides anywhere.
+        #[inline(always)]
         || one,
+        #[inline(always)]
         || {
             T::branch(
                 one_minus.is_le(zero),
+                #[inline(always)]
                 || zero,
+                #[inline(always)]
                 || {
                     let compliance =
                         one / tire.braking_stiffness() + one / tire.cornering_stiffness();
@@ -203,32 +207,47 @@ pub(crate) fn linear_transition_region_with<T: Scalar, const MOMENT: bool>(
     q_start: (T, T),
     q_end: (T, T),
 ) -> RegionForces<T> {
-    T::branch(end.is_le(start), RegionForces::zero, || {
-        let h = end - start;
-        let l = tire.contact_length();
-        let (x1, y1) = q_start;
-        let (x2, y2) = q_end;
-        let moment = || {
-            let (kx, ky) = tread_stiffness(tire);
-            let product = |f1: T, f2: T, g1: T, g2: T| {
-                h * (f1 * 2.0 * g1 + f1 * g2 + f2 * g1 + f2 * 2.0 * g2) / 6.0
-            };
-            let half = T::cst(0.5);
-            let arm = product(half - start, half - end, y1, y2);
-            // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_product`).
-            let one = T::cst(1.0);
-            let c = one / kx - one / ky;
-            let term = |f: T, g: T, weight: f64| T::product(&[l, c, f, g, h * weight / 6.0]);
-            let compliance =
-                term(x1, y1, 2.0) + term(x1, y2, 1.0) + term(x2, y1, 1.0) + term(x2, y2, 2.0);
-            -l * l * arm + compliance
-        };
-        RegionForces {
-            fx: l * -0.5 * h * (x1 + x2),
-            fy: l * -0.5 * h * (y1 + y2),
-            mz: if MOMENT { moment() } else { T::cst(0.0) },
-        }
-    })
+    T::branch(
+        end.is_le(start),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let h = end - start;
+            let l = tire.contact_length();
+            let (x1, y1) = q_start;
+            let (x2, y2) = q_end;
+            RegionForces {
+                fx: l * -0.5 * h * (x1 + x2),
+                fy: l * -0.5 * h * (y1 + y2),
+                mz: if MOMENT {
+                    let (kx, ky) = tread_stiffness(tire);
+                    let half = T::cst(0.5);
+                    let arm = linear_product(h, (half - start, half - end), (y1, y2));
+                    // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_product`).
+                    let one = T::cst(1.0);
+                    let c = one / kx - one / ky;
+                    // The weights h 2/6, h 1/6, h 1/6, h 2/6 of `<qx, qy>`.
+                    let (w2, w1) = (h * 2.0 / 6.0, h / 6.0);
+                    let compliance = T::product(&[l, c, x1, y1, w2])
+                        + T::product(&[l, c, x1, y2, w1])
+                        + T::product(&[l, c, x2, y1, w1])
+                        + T::product(&[l, c, x2, y2, w2]);
+                    -l * l * arm + compliance
+                } else {
+                    T::cst(0.0)
+                },
+            }
+        },
+    )
+}
+
+/// `<f, g> = h (2 f_1 g_1 + f_1 g_2 + f_2 g_1 + 2 f_2 g_2)/6`: the integral over a
+/// region of length `h` of the product of two functions linear from `f_1`, `g_1` to
+/// `f_2`, `g_2`.
+#[inline(always)]
+fn linear_product<T: Scalar>(h: T, f: (T, T), g: (T, T)) -> T {
+    let ((f1, f2), (g1, g2)) = (f, g);
+    h * (f1 * 2.0 * g1 + f1 * g2 + f2 * g1 + f2 * 2.0 * g2) / 6.0
 }
 
 /// HSRI-NBS-II's transition region as a value: line loads (and the elastic
@@ -434,34 +453,40 @@ pub(crate) fn parabolic_transition_region_with<T: Scalar, const MOMENT: bool>(
     start: T,
     end: T,
 ) -> RegionForces<T> {
-    T::branch(end.is_le(start), RegionForces::zero, || {
-        let l = tire.contact_length();
-        let (mx, my) = friction;
-        let load = fz / l;
-        let n_start = load * pressure.shape(start);
-        let (dx, dy) = (q_start.0 - n_start * mx, q_start.1 - n_start * my);
-        let (w0, w1, w2, pw) = exit_anchored_integrals(pressure, start, end);
-        let p0 = pressure.moment0(end) - pressure.moment0(start);
-        let moment = || {
-            let (kx, ky) = tread_stiffness(tire);
-            let p1 = pressure.moment1(end) - pressure.moment1(start);
-            let sq = pressure.square_integral(end) - pressure.square_integral(start);
-            let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
-            // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_product`).
-            let one = T::cst(1.0);
-            let c = one / kx - one / ky;
-            let compliance = T::product(&[l, c, load, load, mx, my, sq])
-                + T::product(&[l, c, load, mx, dy, pw])
-                + T::product(&[l, c, load, my, dx, pw])
-                + T::product(&[l, c, dx, dy, w2]);
-            -l * l * arm + compliance
-        };
-        RegionForces {
-            fx: -(fz * mx * p0 + l * dx * w0),
-            fy: -(fz * my * p0 + l * dy * w0),
-            mz: if MOMENT { moment() } else { T::cst(0.0) },
-        }
-    })
+    T::branch(
+        end.is_le(start),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (mx, my) = friction;
+            let load = fz / l;
+            let n_start = load * pressure.shape(start);
+            let (dx, dy) = (q_start.0 - n_start * mx, q_start.1 - n_start * my);
+            let (w0, w1, w2, pw) = exit_anchored_integrals(pressure, start, end);
+            let p0 = pressure.moment0(end) - pressure.moment0(start);
+            RegionForces {
+                fx: -(fz * mx * p0 + l * dx * w0),
+                fy: -(fz * my * p0 + l * dy * w0),
+                mz: if MOMENT {
+                    let (kx, ky) = tread_stiffness(tire);
+                    let p1 = pressure.moment1(end) - pressure.moment1(start);
+                    let sq = pressure.square_integral(end) - pressure.square_integral(start);
+                    let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
+                    // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_product`).
+                    let one = T::cst(1.0);
+                    let c = one / kx - one / ky;
+                    let compliance = T::product(&[l, c, load, load, mx, my, sq])
+                        + T::product(&[l, c, load, mx, dy, pw])
+                        + T::product(&[l, c, load, my, dx, pw])
+                        + T::product(&[l, c, dx, dy, w2]);
+                    -l * l * arm + compliance
+                } else {
+                    T::cst(0.0)
+                },
+            }
+        },
+    )
 }
 
 /// The three contact regions of HSRI-NBS-II/III at one operating point: limits and
