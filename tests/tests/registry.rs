@@ -4,61 +4,29 @@
 //! change to the core.
 
 mod dummy {
-    use tiretrac_core::{Error, HsriNbs2, OperatingPoint, PatchPoint, Slip, TireParams};
-    use tiretrac_core::{Traction, TractionModel};
+    use tiretrac_core::models::hsri_nbs_2;
+    use tiretrac_core::regions::{Contact, Regions};
+    use tiretrac_core::{ClosedForm, ContactModel, Given, Scalar, TireValues};
 
-    /// A trivial model: HSRI-NBS-II under another name (the point is the registration;
-    /// the borrowed physics gives the conformance suite something to pass).
-    #[derive(Debug, Clone, Copy, PartialEq)]
-    pub struct Dummy(HsriNbs2);
+    /// The pieces of a trivial model: HSRI-NBS-II's contact under another name (the point
+    /// is the registration; the borrowed physics gives the conformance suite something
+    /// to pass). Its errors name it, as `ClosedForm` names every contact model.
+    #[derive(Debug, Clone, Copy, PartialEq, Default)]
+    pub struct Pieces;
 
-    impl Dummy {
-        /// Registry name.
-        pub const NAME: &'static str = "dummy";
+    impl ContactModel for Pieces {
+        const NAME: &'static str = "dummy";
 
-        /// The model for `tire`.
-        #[must_use]
-        pub const fn new(tire: TireParams) -> Self {
-            Self(HsriNbs2::new(tire))
-        }
-    }
-
-    /// Errors name this model, not the one it borrows from.
-    fn renamed(e: Error) -> Error {
-        match e {
-            Error::OutOfDomain { reason, .. } => Error::OutOfDomain {
-                model: Dummy::NAME,
-                reason,
-            },
-            other => other,
-        }
-    }
-
-    impl TractionModel for Dummy {
-        fn name(&self) -> &'static str {
-            Self::NAME
-        }
-        fn tire(&self) -> &TireParams {
-            self.0.tire()
-        }
-        fn has_aligning_moment(&self) -> bool {
-            true
-        }
-        fn with_tire(&self, tire: TireParams) -> Self {
-            Self(self.0.with_tire(tire))
-        }
-        fn evaluate_unchecked(&self, op: &OperatingPoint, slip: &Slip) -> Result<Traction, Error> {
-            self.0.evaluate_unchecked(op, slip).map_err(renamed)
-        }
-        fn field_unchecked(
+        fn contact<T: Scalar, P: TireValues<T>>(
             &self,
-            op: &OperatingPoint,
-            slip: &Slip,
-            xi: f64,
-        ) -> Result<PatchPoint, Error> {
-            self.0.field_unchecked(op, slip, xi).map_err(renamed)
+            at: Given<'_, T, P>,
+        ) -> Contact<impl Regions<T>, T> {
+            hsri_nbs_2::Pieces.contact(at)
         }
     }
+
+    /// The trivial model for one tire.
+    pub type Dummy = ClosedForm<Pieces>;
 }
 
 /// The core's registry plus one line: what a crate with a model of its own writes.

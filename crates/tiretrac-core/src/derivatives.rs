@@ -65,7 +65,7 @@ use nalgebra::SVector;
 use num_dual::DualSVec64;
 
 use crate::error::{DomainError, Error};
-use crate::kernel::{Forces, Kernel};
+use crate::kernel::{Forces, Given, Kernel};
 use crate::operating::OperatingPoint;
 pub use crate::params::Param;
 use crate::params::TireData;
@@ -261,7 +261,13 @@ fn run<M: Kernel + ?Sized, const N: usize>(
     let alpha = seeded(op.alpha, seeds[1]);
     let fz = seeded(op.fz, seeds[2]);
     let v = seeded(op.v, seeds[3]);
-    let f = model.forces(tire, &Slip::of(sx, alpha, tire), fz, v);
+    let slip = Slip::of(sx, alpha, tire);
+    let f = model.forces(Given {
+        tire,
+        slip: &slip,
+        fz,
+        v,
+    });
     let g = |x: DualSVec64<N>| x.eps.0.unwrap_or_else(SVector::zeros);
     Forces {
         fx: g(f.fx),

@@ -2,9 +2,9 @@
 //! serves both evaluation (`f64`) and exact derivatives (dual numbers,
 //! the `derivatives` module (feature `derivatives`)).
 
-use crate::model::TractionModel;
+use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::models::AnyModel;
-use crate::params::TireValues;
+use crate::params::{TireParams, TireValues};
 use crate::scalar::Scalar;
 use crate::slip::Slip;
 use crate::traction::{Traction, TractionMode};
@@ -40,6 +40,29 @@ impl Forces<f64> {
     }
 }
 
+/// What a kernel evaluates at, in its number type `T`: the tire values, the slip state
+/// (from [`Slip::of`]`(sx, alpha, tire)`), the load `fz` \[force\] (`> 0`) and the
+/// travel speed `v` [length/time].
+#[derive(Debug)]
+pub struct Given<'a, T = f64, P = TireParams> {
+    /// The tire values (parameters, possibly carrying derivatives).
+    pub tire: &'a P,
+    /// The slip state.
+    pub slip: &'a Slip<T>,
+    /// `Fz` \[force\], `> 0`.
+    pub fz: T,
+    /// `V` [length/time].
+    pub v: T,
+}
+
+impl<T: Copy, P> Clone for Given<'_, T, P> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T: Copy, P> Copy for Given<'_, T, P> {}
+
 /// A model whose forces are written once for any [`Scalar`].
 ///
 /// [`forces`](Kernel::forces) is the model's physics for a checked operating point with
@@ -48,29 +71,24 @@ impl Forces<f64> {
 /// and the derivatives of the `derivatives` module (feature `derivatives`) are `forces` with dual
 /// numbers. The tire values come in as an argument (not from `self`) so that the
 /// parameters can carry derivatives; `self` contributes only the model's options (e.g.
-/// the Goodyear pressure distribution).
+/// the Goodyear pressure distribution). Every [`ClosedForm`] model is a kernel.
 pub trait Kernel: TractionModel {
-    /// Forces, moment and limits at slip state `slip` (from
-    /// [`Slip::of`]`(sx, alpha, tire)`), load `fz` \[force\] (`> 0`) and travel speed `v`
-    /// [length/time], for the tire values `tire`.
-    fn forces<T: Scalar>(
-        &self,
-        tire: &impl TireValues<T>,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Forces<T>;
+    /// Forces, moment and limits at `at`.
+    fn forces<T: Scalar, P: TireValues<T>>(&self, at: Given<'_, T, P>) -> Forces<T>;
+}
+
+impl<M: ContactModel> Kernel for ClosedForm<M> {
+    /// The regions' integrals plus the carcass term (none without an aligning moment).
+    #[inline(always)]
+    fn forces<T: Scalar, P: TireValues<T>>(&self, at: Given<'_, T, P>) -> Forces<T> {
+        let carcass = M::ALIGNING_MOMENT.then(|| self.pieces().carcass(at.tire));
+        self.pieces().contact(at).forces(carcass)
+    }
 }
 
 impl Kernel for AnyModel {
     #[inline]
-    fn forces<T: Scalar>(
-        &self,
-        tire: &impl TireValues<T>,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Forces<T> {
-        crate::models::dispatch!(self, m => m.forces(tire, slip, fz, v))
+    fn forces<T: Scalar, P: TireValues<T>>(&self, at: Given<'_, T, P>) -> Forces<T> {
+        crate::models::dispatch!(self, m => m.forces(at))
     }
 }

@@ -1,10 +1,14 @@
 //! The trait every traction model implements.
 
 use crate::error::{BatchError, DomainError, Error};
+use crate::kernel::{Given, Kernel};
 use crate::operating::OperatingPoint;
-use crate::params::TireParams;
-use crate::patch::PatchPoint;
+use crate::params::{TireParams, TireValues};
+use crate::patch::{PatchPoint, Region};
+use crate::pressure::AdhesionLimit;
+use crate::regions::transition::ThreeRegions;
 use crate::regions::{Carcass, Contact, Regions};
+use crate::scalar::Scalar;
 use crate::slip::Slip;
 use crate::traction::Traction;
 
@@ -152,47 +156,112 @@ pub trait TractionModel {
     }
 }
 
-/// What a model built from contact regions implements: its metadata and its contact
-/// from the slip state ([`Contact`]: regions with their fields and integrals, carcass,
-/// limits). [`TractionModel`] follows for every such model: the kernel sums the
-/// regions' integrals and adds the carcass term, the patch fields are the field of the
-/// region that holds `xi`, and the checked, slice and SIMD evaluations are provided on
-/// top. The five models of the report are contact models.
-pub trait ContactModel {
+/// The pieces of a model built from contact regions: its name and its contact from the
+/// slip state ([`Contact`]: regions with their fields and integrals, pressure, limits),
+/// written once for any number type, and its carcass. [`ClosedForm`]`<M>` is the model
+/// for one tire; [`TractionModel`] and [`Kernel`](crate::Kernel) follow for it: the
+/// kernel sums the regions' integrals and adds the carcass term, the patch fields are the
+/// field of the region that holds `xi`, and the checked, slice and SIMD evaluations are
+/// provided on top. The five models of the report are contact models.
+pub trait ContactModel: Copy {
     /// Registry name, e.g. `"hsri_nbs_1"`.
     const NAME: &'static str;
-    /// Whether the model defines an aligning moment.
-    const ALIGNING_MOMENT: bool;
-    /// The model's regions, from the contact entry to the exit.
-    type Regions<'a>: Regions
-    where
-        Self: 'a;
+    /// Whether the model defines an aligning moment (by default it does).
+    const ALIGNING_MOMENT: bool = true;
 
-    /// The tire parameters the model was built with.
-    fn tire(&self) -> &TireParams;
-
-    /// The same model with the same options for another tire.
-    #[must_use]
-    fn with_tire(&self, tire: TireParams) -> Self;
-
-    /// The model's carcass; by default the tire's springs `Kx`, `Ky`.
-    #[inline]
-    fn carcass(&self) -> Carcass {
-        Carcass::of_tire(self.tire())
+    /// The model's carcass (eq. 23-26) for the tire values `tire`; by default the tire's
+    /// springs `Kx`, `Ky`.
+    #[inline(always)]
+    fn carcass<T: Scalar>(&self, tire: &impl TireValues<T>) -> Carcass<T> {
+        Carcass::of(tire)
     }
 
-    /// The contact at `op` with `slip = Slip::new(op, self.tire())`, unchecked (as
-    /// [`TractionModel::evaluate_unchecked`]).
-    fn contact(&self, op: &OperatingPoint, slip: &Slip) -> Contact<Self::Regions<'_>>;
+    /// The contact at `at`, unchecked (as [`TractionModel::evaluate_unchecked`]).
+    fn contact<T: Scalar, P: TireValues<T>>(
+        &self,
+        at: Given<'_, T, P>,
+    ) -> Contact<impl Regions<T>, T>;
 }
 
-impl<M: ContactModel> TractionModel for M {
+/// A [`ContactModel`] `M` for one tire: the tire parameters and the model's pieces
+/// (a unit struct, or the model's options). The model types of the registry are
+/// `ClosedForm`s, e.g. [`HsriNbs1`](crate::HsriNbs1)` = ClosedForm<hsri_nbs_1::Pieces>`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClosedForm<M> {
+    tire: TireParams,
+    pieces: M,
+}
+
+impl<M: ContactModel> ClosedForm<M> {
+    /// Registry name.
+    pub const NAME: &'static str = M::NAME;
+
+    /// The model for `tire`, with the default options.
+    #[must_use]
+    pub fn new(tire: TireParams) -> Self
+    where
+        M: Default,
+    {
+        Self::with_pieces(tire, M::default())
+    }
+
+    /// The model with the pieces (options) `pieces` for `tire`.
+    #[must_use]
+    pub const fn with_pieces(tire: TireParams, pieces: M) -> Self {
+        Self { tire, pieces }
+    }
+
+    /// The model's pieces (its options).
+    #[must_use]
+    pub const fn pieces(&self) -> &M {
+        &self.pieces
+    }
+
+    /// The kernel's input at `op` with `slip = Slip::new(op, self.tire())`.
+    #[inline(always)]
+    fn at<'a>(&'a self, op: &OperatingPoint, slip: &'a Slip) -> Given<'a> {
+        Given {
+            tire: &self.tire,
+            slip,
+            fz: op.fz,
+            v: op.v,
+        }
+    }
+
+    /// The contact at `op` (checked, `Fz > 0`) with `slip = Slip::new(op, self.tire())`.
+    #[inline(always)]
+    fn contact_at<'a>(&'a self, op: &OperatingPoint, slip: &'a Slip) -> Contact<impl Regions + 'a> {
+        self.pieces.contact(self.at(op, slip))
+    }
+
+    /// The adhesion limit at `op` (checked, `Fz > 0`): `xi_a / L` and the stress there.
+    #[must_use]
+    pub fn adhesion_limit(&self, op: &OperatingPoint, slip: &Slip) -> AdhesionLimit {
+        self.contact_at(op, slip).adhesion_limit
+    }
+
+    /// Limits and the contribution of each kind of region at `op` (checked, `Fz > 0`).
+    #[must_use]
+    pub fn regions(&self, op: &OperatingPoint) -> ThreeRegions {
+        let slip = Slip::new(op, &self.tire);
+        let c = self.contact_at(op, &slip);
+        ThreeRegions {
+            adhesion_limit: c.adhesion_limit,
+            transition_limit: c.transition_limit,
+            adhesion: c.regions.integral_of(Region::Adhesion),
+            transition: c.regions.integral_of(Region::Transition),
+            sliding: c.regions.integral_of(Region::Sliding),
+        }
+    }
+}
+
+impl<M: ContactModel> TractionModel for ClosedForm<M> {
     fn name(&self) -> &'static str {
         M::NAME
     }
 
     fn tire(&self) -> &TireParams {
-        ContactModel::tire(self)
+        &self.tire
     }
 
     fn has_aligning_moment(&self) -> bool {
@@ -200,18 +269,18 @@ impl<M: ContactModel> TractionModel for M {
     }
 
     fn with_tire(&self, tire: TireParams) -> Self {
-        ContactModel::with_tire(self, tire)
+        Self { tire, ..*self }
     }
 
     #[inline]
     fn carcass(&self) -> Carcass {
-        ContactModel::carcass(self)
+        self.pieces.carcass(&self.tire)
     }
 
     // Always inlined into the batch loop (one call site per path).
     #[inline(always)]
     fn evaluate_unchecked(&self, op: &OperatingPoint, slip: &Slip) -> Result<Traction, Error> {
-        Ok(self.contact(op, slip).traction())
+        Ok(self.forces(self.at(op, slip)).traction())
     }
 
     fn field_unchecked(
@@ -220,7 +289,8 @@ impl<M: ContactModel> TractionModel for M {
         slip: &Slip,
         xi: f64,
     ) -> Result<PatchPoint, Error> {
-        Ok(self.contact(op, slip).patch_point(xi))
+        let l = self.tire.contact_length();
+        Ok(self.contact_at(op, slip).patch_point(xi, op.fz, l))
     }
 }
 

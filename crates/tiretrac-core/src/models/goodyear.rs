@@ -27,106 +27,101 @@
 //! Derivation: `docs/derivations/03-goodyear.md`.
 
 use crate::error::{DomainError, Error};
-use crate::kernel::{Forces, Kernel};
-use crate::model::ContactModel;
+use crate::kernel::Given;
+use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::operating::OperatingPoint;
-use crate::params::{TireParams, TireValues};
-use crate::pressure::{AdhesionLimit, Pressure};
-use crate::regions::{Adhesion, Carcass, Contact, Sliding};
+use crate::params::TireValues;
+use crate::pressure::Pressure;
+use crate::regions::{Adhesion, Carcass, Contact, Regions, Sliding};
 use crate::scalar::Scalar;
 use crate::slip::Slip;
 
-/// The Goodyear model. See the [module documentation](self).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Goodyear {
-    tire: TireParams,
+/// The pieces of the Goodyear model (the table above) with its one option, the pressure
+/// distribution; [`Goodyear`] is the model for one tire.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Pieces {
     pressure: Pressure,
 }
 
+impl Default for Pieces {
+    /// The report's parabolic pressure (eq. 83).
+    fn default() -> Self {
+        Self {
+            pressure: Goodyear::DEFAULT_PRESSURE,
+        }
+    }
+}
+
+impl ContactModel for Pieces {
+    const NAME: &'static str = "goodyear";
+
+    /// Rigid carcass (`1/Kx = 1/Ky = 0`, eq. 90): no translation term; the tire's `Kx`,
+    /// `Ky` are not used.
+    fn carcass<T: Scalar>(&self, _tire: &impl TireValues<T>) -> Carcass<T> {
+        Carcass::Rigid
+    }
+
+    /// The linear adhesion stress up to the limit of eq. (20) with the static `mu0`
+    /// (parabolic: eq. 85), then `mu0 qz` along `-S` (eq. 82); the moment integrand of
+    /// eq. (90) with `u = qx/kx`, `v = qy/ky` (eq. 92-93) in both regions. Constant
+    /// friction: the speed does not enter.
+    #[inline(always)]
+    fn contact<T: Scalar, P: TireValues<T>>(
+        &self,
+        at: Given<'_, T, P>,
+    ) -> Contact<impl Regions<T>, T> {
+        let (tire, slip, pressure) = (at.tire, *at.slip, self.pressure);
+        let limit = pressure.static_adhesion_limit(tire, at.fz, &slip);
+        let sliding = Sliding {
+            tire,
+            pressure,
+            fz: at.fz,
+            friction: friction_of(tire, &slip),
+            start: limit.fraction,
+        };
+        Contact {
+            regions: (Adhesion { tire, slip, limit }, sliding),
+            pressure,
+            adhesion_limit: limit,
+            transition_limit: limit.fraction,
+        }
+    }
+}
+
+/// [`Goodyear::friction_vector`] in any number type.
+#[inline(always)]
+fn friction_of<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
+    let mu0 = tire.static_friction();
+    let (ex, ey) = slip.stress_direction;
+    (mu0 * ex, mu0 * ey)
+}
+
+/// The Goodyear model: `Goodyear::new(tire)` (parabolic pressure) or
+/// [`Goodyear::with_pressure`]. See the [module documentation](self).
+pub type Goodyear = ClosedForm<Pieces>;
+
 impl Goodyear {
-    /// Registry name.
-    pub const NAME: &'static str = "goodyear";
     /// The report's pressure distribution for this model (eq. 83).
     pub const DEFAULT_PRESSURE: Pressure = Pressure::Parabolic;
-
-    /// The model for `tire`, with the parabolic pressure of eq. (83).
-    #[must_use]
-    pub const fn new(tire: TireParams) -> Self {
-        Self::with_pressure(tire, Self::DEFAULT_PRESSURE)
-    }
 
     /// The model with a chosen pressure distribution. `Pressure::Uniform` gives the
     /// variant the report compares with HSRI-NBS-I (p. 51).
     #[must_use]
-    pub const fn with_pressure(tire: TireParams, pressure: Pressure) -> Self {
-        Self { tire, pressure }
+    pub const fn with_pressure(tire: crate::TireParams, pressure: Pressure) -> Self {
+        Self::with_pieces(tire, Pieces { pressure })
     }
 
     /// The pressure distribution in use.
     #[must_use]
     pub const fn pressure(&self) -> Pressure {
-        self.pressure
-    }
-
-    /// Adhesion limit: eq. (20) with the static coefficient `mu0` and the model's
-    /// pressure; parabolic: eq. (85), `xi_a/L = max(0, 1 - |S|/(3 mu0 Fz))`.
-    #[must_use]
-    pub fn adhesion_limit(&self, op: &OperatingPoint, slip: &Slip) -> AdhesionLimit {
-        self.pressure.static_adhesion_limit(&self.tire, op.fz, slip)
+        self.pieces().pressure
     }
 
     /// Sliding friction vector `mu0 e`: the sliding stress opposes the slip-modulus
     /// vector (eq. 82), `e` = [`Slip::stress_direction`].
     #[must_use]
     pub fn friction_vector(&self, slip: &Slip) -> (f64, f64) {
-        Self::friction_of(&self.tire, slip)
-    }
-
-    /// [`friction_vector`](Self::friction_vector) in any number type.
-    #[inline(always)]
-    fn friction_of<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
-        let mu0 = tire.static_friction();
-        let (ex, ey) = slip.stress_direction;
-        (mu0 * ex, mu0 * ey)
-    }
-
-    /// [`contact`](Self::contact) in any number type, for the tire values `tire` and
-    /// load `fz` (constant friction: the speed `v` does not enter).
-    #[inline(always)]
-    #[must_use]
-    #[allow(clippy::type_complexity)] // the region tuple spells out the model's regions
-    pub fn contact_of<'a, T: Scalar, P: TireValues<T>>(
-        &self,
-        tire: &'a P,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Contact<(Adhesion<'a, T, P>, Sliding<'a, T, P>), T> {
-        let _ = v;
-        let limit = self.pressure.static_adhesion_limit(tire, fz, slip);
-        Contact {
-            regions: (
-                Adhesion {
-                    tire,
-                    slip: *slip,
-                    limit,
-                },
-                Sliding {
-                    tire,
-                    pressure: self.pressure,
-                    fz,
-                    friction: Self::friction_of(tire, slip),
-                    start: limit.fraction,
-                },
-            ),
-            // Rigid carcass (eq. 90).
-            carcass: Some(Carcass::Rigid),
-            pressure: self.pressure,
-            fz,
-            contact_length: tire.contact_length(),
-            adhesion_limit: limit.fraction,
-            transition_limit: limit.fraction,
-        }
+        friction_of(self.tire(), slip)
     }
 
     /// The aligning moment as the report prints it, eq. (94) (parabolic pressure,
@@ -151,7 +146,7 @@ impl Goodyear {
             model: Self::NAME,
             reason: DomainError::Undefined(why),
         };
-        if self.pressure != Pressure::Parabolic {
+        if self.pressure() != Pressure::Parabolic {
             return Err(undefined(
                 "eq. (94) is the Goodyear moment for parabolic pressure only",
             ));
@@ -159,68 +154,26 @@ impl Goodyear {
         if op.fz == 0.0 {
             return Ok(0.0);
         }
-        let slip = Slip::new(op, &self.tire);
+        let slip = Slip::new(op, self.tire());
         if slip.is_locked() {
             return Err(undefined(
                 "eq. (94) is infinite at wheel lock (sx/(1-sx) unbounded)",
             ));
         }
         let a = self.adhesion_limit(op, &slip).fraction;
-        let (cs, ca) = (
-            self.tire.braking_stiffness(),
-            self.tire.cornering_stiffness(),
-        );
+        let tire = self.tire();
+        let (cs, ca) = (tire.braking_stiffness(), tire.cornering_stiffness());
         let poly = 1.0 + a * (2.0 + a * (3.0 + 4.0 * a));
-        Ok(self.tire.contact_length()
+        Ok(tire.contact_length()
             * slip.sy_rolling
             * (ca * a * a * a / 6.0 + (ca - cs) * slip.sx_rolling * poly / 15.0))
-    }
-}
-
-impl Kernel for Goodyear {
-    #[inline(always)]
-    fn forces<T: Scalar>(
-        &self,
-        tire: &impl TireValues<T>,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Forces<T> {
-        self.contact_of(tire, slip, fz, v).forces()
-    }
-}
-
-impl ContactModel for Goodyear {
-    const NAME: &'static str = Self::NAME;
-    const ALIGNING_MOMENT: bool = true;
-    type Regions<'a> = (Adhesion<'a>, Sliding<'a>);
-
-    fn tire(&self) -> &TireParams {
-        &self.tire
-    }
-
-    fn with_tire(&self, tire: TireParams) -> Self {
-        Self { tire, ..*self }
-    }
-
-    /// Rigid carcass (`1/Kx = 1/Ky = 0`, eq. 90): no translation term.
-    fn carcass(&self) -> Carcass {
-        Carcass::Rigid
-    }
-
-    /// The contact at `op` (checked, `Fz > 0`): the linear adhesion stress, then
-    /// `mu0 qz` along `-S` (eq. 82); the moment integrand of eq. (90) with
-    /// `u = qx/kx`, `v = qy/ky` (eq. 92-93) in both regions.
-    #[inline(always)]
-    fn contact(&self, op: &OperatingPoint, slip: &Slip) -> Contact<Self::Regions<'_>> {
-        self.contact_of(&self.tire, slip, op.fz, op.v)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::TractionModel;
+    use crate::params::TireParams;
     use crate::traction::TractionMode;
 
     #[test]

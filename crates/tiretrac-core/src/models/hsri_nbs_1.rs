@@ -14,134 +14,78 @@
 //! `F = -mu Fz (Cs sx, Calpha sy) / sqrt((Cs sx)^2 + (Calpha sy)^2)`.
 
 use crate::friction::tire_friction;
-use crate::kernel::{Forces, Kernel};
-use crate::model::ContactModel;
+use crate::kernel::Given;
+use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::operating::OperatingPoint;
-use crate::params::{TireParams, TireValues};
+use crate::params::TireValues;
 use crate::pressure::{AdhesionLimit, Pressure};
-use crate::regions::{Adhesion, Carcass, Contact, FrozenSliding};
+use crate::regions::{Adhesion, Carcass, Contact, FrozenSliding, Regions};
 use crate::scalar::Scalar;
-use crate::slip::Slip;
 
-/// The HSRI-NBS-I model. See the [module documentation](self).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HsriNbs1 {
-    tire: TireParams,
-}
+/// The pieces of HSRI-NBS-I (the table above); [`HsriNbs1`] is the model for one tire.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Pieces;
 
-impl HsriNbs1 {
-    /// Registry name.
-    pub const NAME: &'static str = "hsri_nbs_1";
-    /// Pressure distribution of this model.
-    pub const PRESSURE: Pressure = Pressure::Uniform;
+impl ContactModel for Pieces {
+    const NAME: &'static str = "hsri_nbs_1";
+    /// No aligning moment is derived (report p. 26).
+    const ALIGNING_MOMENT: bool = false;
 
-    /// The model for `tire`.
-    #[must_use]
-    pub const fn new(tire: TireParams) -> Self {
-        Self { tire }
+    /// Rigid wheel.
+    fn carcass<T: Scalar>(&self, _tire: &impl TireValues<T>) -> Carcass<T> {
+        Carcass::Rigid
     }
 
-    /// Friction coefficient at `op`: eq. (30) at the full-sliding speed.
-    #[must_use]
-    pub fn friction(&self, op: &OperatingPoint) -> f64 {
-        tire_friction(&self.tire, op.sliding_speed())
-    }
-
-    /// Adhesion limit, eq. (45), with the dynamic coefficient `mu` "instead of `mu0`"
-    /// (report p. 22).
-    #[must_use]
-    pub fn adhesion_limit(&self, op: &OperatingPoint, slip: &Slip) -> AdhesionLimit {
-        Self::limit(&self.tire, slip, op.fz, op.v)
-    }
-
-    /// [`adhesion_limit`](Self::adhesion_limit) in any number type.
+    /// Adhesion up to the limit, then the sliding region with the displacement frozen at
+    /// its adhesion-limit value (eq. 28-29).
+    // Always inlined: a few dozen operations, and inlined into the batch loop the
+    // unused moment terms of the shared region functions vanish.
     #[inline(always)]
-    fn limit<T: Scalar>(
-        tire: &impl TireValues<T>,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> AdhesionLimit<T> {
-        // eq. (30) at Vs from the slip state (no second evaluation of the trigonometry).
-        let mu = tire_friction(tire, slip.sliding_speed(v));
-        Self::PRESSURE.adhesion_limit(mu, fz, tire.contact_length(), slip.slip_modulus)
-    }
-
-    /// [`contact`](Self::contact) in any number type, for the tire values `tire`, load
-    /// `fz` and speed `v`.
-    #[inline(always)]
-    #[must_use]
-    #[allow(clippy::type_complexity)] // the region tuple spells out the model's regions
-    pub fn contact_of<'a, T: Scalar, P: TireValues<T>>(
+    fn contact<T: Scalar, P: TireValues<T>>(
         &self,
-        tire: &'a P,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Contact<(Adhesion<'a, T, P>, FrozenSliding<'a, T, P>), T> {
-        let limit = Self::limit(tire, slip, fz, v);
-        let slip = *slip;
+        at: Given<'_, T, P>,
+    ) -> Contact<impl Regions<T>, T> {
+        let (tire, slip) = (at.tire, *at.slip);
+        let limit = adhesion_limit(at);
         Contact {
             regions: (
                 Adhesion { tire, slip, limit },
                 FrozenSliding { tire, slip, limit },
             ),
-            carcass: None,
-            pressure: Self::PRESSURE,
-            fz,
-            contact_length: tire.contact_length(),
-            adhesion_limit: limit.fraction,
+            pressure: HsriNbs1::PRESSURE,
+            adhesion_limit: limit,
             transition_limit: limit.fraction,
         }
     }
 }
 
-impl Kernel for HsriNbs1 {
-    #[inline(always)]
-    fn forces<T: Scalar>(
-        &self,
-        tire: &impl TireValues<T>,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Forces<T> {
-        self.contact_of(tire, slip, fz, v).forces()
-    }
+/// Adhesion limit, eq. (45), with the dynamic coefficient `mu` "instead of `mu0`"
+/// (report p. 22): eq. (30) at `Vs` from the slip state.
+#[inline(always)]
+fn adhesion_limit<T: Scalar, P: TireValues<T>>(at: Given<'_, T, P>) -> AdhesionLimit<T> {
+    let mu = tire_friction(at.tire, at.slip.sliding_speed(at.v));
+    let l = at.tire.contact_length();
+    HsriNbs1::PRESSURE.adhesion_limit(mu, at.fz, l, at.slip.slip_modulus)
 }
 
-impl ContactModel for HsriNbs1 {
-    const NAME: &'static str = Self::NAME;
-    const ALIGNING_MOMENT: bool = false;
-    type Regions<'a> = (Adhesion<'a>, FrozenSliding<'a>);
+/// The HSRI-NBS-I model: `HsriNbs1::new(tire)`. See the [module documentation](self).
+pub type HsriNbs1 = ClosedForm<Pieces>;
 
-    fn tire(&self) -> &TireParams {
-        &self.tire
-    }
+impl HsriNbs1 {
+    /// Pressure distribution of this model.
+    pub const PRESSURE: Pressure = Pressure::Uniform;
 
-    fn with_tire(&self, tire: TireParams) -> Self {
-        Self { tire }
-    }
-
-    /// Rigid wheel.
-    fn carcass(&self) -> Carcass {
-        Carcass::Rigid
-    }
-
-    /// The contact at `op` (checked, `Fz > 0`): adhesion up to the limit, then the
-    /// sliding region with the displacement frozen at its adhesion-limit value
-    /// (eq. 28-29); no aligning moment is derived (report p. 26).
-    // Always inlined: a few dozen operations, and inlined into the batch loop the
-    // unused moment terms of the shared region functions vanish.
-    #[inline(always)]
-    fn contact(&self, op: &OperatingPoint, slip: &Slip) -> Contact<Self::Regions<'_>> {
-        self.contact_of(&self.tire, slip, op.fz, op.v)
+    /// Friction coefficient at `op`: eq. (30) at the full-sliding speed.
+    #[must_use]
+    pub fn friction(&self, op: &OperatingPoint) -> f64 {
+        tire_friction(self.tire(), op.sliding_speed())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::TractionModel;
+    use crate::params::TireParams;
     use crate::traction::Traction;
     use crate::traction::TractionMode;
 

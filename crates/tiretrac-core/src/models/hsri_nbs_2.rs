@@ -26,133 +26,67 @@
 //! Derivation: `docs/derivations/02-hsri-nbs-2.md`.
 
 use crate::friction::tire_friction;
-use crate::kernel::{Forces, Kernel};
-use crate::model::ContactModel;
+use crate::kernel::Given;
+use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::operating::OperatingPoint;
-use crate::params::{TireParams, TireValues};
-use crate::pressure::{AdhesionLimit, Pressure};
-use crate::regions::transition::{adhesion_limit_stress, HsriContact, ThreeRegions};
-use crate::regions::{Adhesion, Carcass, Contact, LinearTransition, Sliding};
+use crate::params::TireValues;
+use crate::pressure::Pressure;
+use crate::regions::transition::{adhesion_limit_stress, HsriContact};
+use crate::regions::{Contact, LinearTransition, Regions};
 use crate::scalar::Scalar;
-use crate::slip::Slip;
 
-/// The HSRI-NBS-II model. See the [module documentation](self).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HsriNbs2 {
-    tire: TireParams,
+/// The pieces of HSRI-NBS-II (the table above); [`HsriNbs2`] is the model for one tire
+/// (use [`TireParams::with_rigid_carcass`](crate::TireParams::with_rigid_carcass) for
+/// the rigid carcass of Figure 37).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Pieces;
+
+impl ContactModel for Pieces {
+    const NAME: &'static str = "hsri_nbs_2";
+
+    /// Adhesion, transition and sliding regions of the HSRI three-region contact; the
+    /// adhesion limit with the static coefficient `mu0`, eq. (60).
+    #[inline(always)]
+    fn contact<T: Scalar, P: TireValues<T>>(
+        &self,
+        at: Given<'_, T, P>,
+    ) -> Contact<impl Regions<T>, T> {
+        let (tire, pressure, fz) = (at.tire, HsriNbs2::PRESSURE, at.fz);
+        let c = HsriContact::of(tire, pressure, fz, at.v, *at.slip);
+        let (a, s) = (c.limit.fraction, c.transition_limit);
+        let l = tire.contact_length();
+        // eq. (62): stresses follow the linear displacements, from q_a e to mu qz (cos, sin).
+        let q_end = pressure.line_load(fz, l, s * l);
+        let transition = LinearTransition {
+            tire,
+            start: a,
+            end: s,
+            q_start: adhesion_limit_stress(&c.slip, c.limit),
+            q_end: (q_end * c.friction.0, q_end * c.friction.1),
+        };
+        c.contact(tire, pressure, fz, transition)
+    }
 }
 
+/// The HSRI-NBS-II model: `HsriNbs2::new(tire)`. See the [module documentation](self).
+pub type HsriNbs2 = ClosedForm<Pieces>;
+
 impl HsriNbs2 {
-    /// Registry name.
-    pub const NAME: &'static str = "hsri_nbs_2";
     /// Pressure distribution of this model.
     pub const PRESSURE: Pressure = Pressure::Uniform;
-
-    /// The model for `tire` (use [`TireParams::with_rigid_carcass`] for the rigid
-    /// carcass of Figure 37).
-    #[must_use]
-    pub const fn new(tire: TireParams) -> Self {
-        Self { tire }
-    }
 
     /// Dynamic friction coefficient at `op`: eq. (30) at the full-sliding speed
     /// `Vs = Vc` (eq. 9).
     #[must_use]
     pub fn friction(&self, op: &OperatingPoint) -> f64 {
-        tire_friction(&self.tire, op.sliding_speed())
-    }
-
-    /// Adhesion limit with the static coefficient `mu0`, eq. (60).
-    #[must_use]
-    pub fn adhesion_limit(&self, op: &OperatingPoint, slip: &Slip) -> AdhesionLimit {
-        Self::PRESSURE.static_adhesion_limit(&self.tire, op.fz, slip)
-    }
-
-    /// Limits and the contribution of each region at `op` (checked, `Fz > 0`).
-    #[must_use]
-    pub fn regions(&self, op: &OperatingPoint) -> ThreeRegions {
-        let slip = Slip::new(op, &self.tire);
-        ThreeRegions::new(self.adhesion_limit(op, &slip), &self.contact(op, &slip))
-    }
-
-    /// [`contact`](Self::contact) in any number type, for the tire values `tire`, load
-    /// `fz` and speed `v`.
-    #[inline(always)]
-    #[must_use]
-    #[allow(clippy::type_complexity)] // the region tuple spells out the model's regions
-    pub fn contact_of<'a, T: Scalar, P: TireValues<T>>(
-        &self,
-        tire: &'a P,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Contact<
-        (
-            Adhesion<'a, T, P>,
-            LinearTransition<'a, T, P>,
-            Sliding<'a, T, P>,
-        ),
-        T,
-    > {
-        let c = HsriContact::of(tire, Self::PRESSURE, fz, v, *slip);
-        let (a, s) = (c.limit.fraction, c.transition_limit);
-        let l = tire.contact_length();
-        // eq. (62): stresses follow the linear displacements, from q_a e to mu qz (cos, sin).
-        let q_end = Self::PRESSURE.line_load(fz, l, s * l);
-        c.contact(
-            tire,
-            Self::PRESSURE,
-            fz,
-            LinearTransition {
-                tire,
-                start: a,
-                end: s,
-                q_start: adhesion_limit_stress(&c.slip, c.limit),
-                q_end: (q_end * c.friction.0, q_end * c.friction.1),
-            },
-            Carcass::of(tire),
-        )
-    }
-}
-
-impl Kernel for HsriNbs2 {
-    #[inline(always)]
-    fn forces<T: Scalar>(
-        &self,
-        tire: &impl TireValues<T>,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Forces<T> {
-        self.contact_of(tire, slip, fz, v).forces()
-    }
-}
-
-impl ContactModel for HsriNbs2 {
-    const NAME: &'static str = Self::NAME;
-    const ALIGNING_MOMENT: bool = true;
-    type Regions<'a> = (Adhesion<'a>, LinearTransition<'a>, Sliding<'a>);
-
-    fn tire(&self) -> &TireParams {
-        &self.tire
-    }
-
-    fn with_tire(&self, tire: TireParams) -> Self {
-        Self { tire }
-    }
-
-    /// The contact at `op` (checked, `Fz > 0`): adhesion, transition and sliding
-    /// regions of the HSRI three-region contact, the tire's carcass springs.
-    #[inline(always)]
-    fn contact(&self, op: &OperatingPoint, slip: &Slip) -> Contact<Self::Regions<'_>> {
-        self.contact_of(&self.tire, slip, op.fz, op.v)
+        tire_friction(self.tire(), op.sliding_speed())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::TractionModel;
+    use crate::params::TireParams;
     use crate::traction::TractionMode;
 
     #[test]

@@ -20,132 +20,67 @@
 //! before lock. Derivation and the rejected candidates: `docs/derivations/05-hsri-nbs-3.md`.
 
 use crate::friction::tire_friction;
-use crate::kernel::{Forces, Kernel};
-use crate::model::ContactModel;
+use crate::kernel::Given;
+use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::operating::OperatingPoint;
-use crate::params::{TireParams, TireValues};
-use crate::pressure::{AdhesionLimit, Pressure};
-use crate::regions::transition::{adhesion_limit_stress, HsriContact, ThreeRegions};
-use crate::regions::{Adhesion, Carcass, Contact, ParabolicTransition, Sliding};
+use crate::params::TireValues;
+use crate::pressure::Pressure;
+use crate::regions::transition::{adhesion_limit_stress, HsriContact};
+use crate::regions::{Contact, ParabolicTransition, Regions};
 use crate::scalar::Scalar;
-use crate::slip::Slip;
 
-/// The HSRI-NBS-III model. See the [module documentation](self).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HsriNbs3 {
-    tire: TireParams,
+/// The pieces of HSRI-NBS-III (the table above); [`HsriNbs3`] is the model for one tire
+/// (use [`TireParams::with_rigid_carcass`](crate::TireParams::with_rigid_carcass) for a
+/// rigid carcass).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Pieces;
+
+impl ContactModel for Pieces {
+    const NAME: &'static str = "hsri_nbs_3";
+
+    /// Adhesion, transition and sliding regions of the HSRI three-region contact; the
+    /// adhesion limit with the static coefficient `mu0`, eq. (118).
+    #[inline(always)]
+    fn contact<T: Scalar, P: TireValues<T>>(
+        &self,
+        at: Given<'_, T, P>,
+    ) -> Contact<impl Regions<T>, T> {
+        let (tire, pressure, fz) = (at.tire, HsriNbs3::PRESSURE, at.fz);
+        let c = HsriContact::of(tire, pressure, fz, at.v, *at.slip);
+        // Reconstructed eq. (120)-(123): parabola through (u_a, v_a), (u_s, v_s)(xi_s)
+        // and 0 at the exit.
+        let transition = ParabolicTransition {
+            tire,
+            pressure,
+            fz,
+            friction: c.friction,
+            q_start: adhesion_limit_stress(&c.slip, c.limit),
+            start: c.limit.fraction,
+            end: c.transition_limit,
+        };
+        c.contact(tire, pressure, fz, transition)
+    }
 }
 
+/// The HSRI-NBS-III model: `HsriNbs3::new(tire)`. See the [module documentation](self).
+pub type HsriNbs3 = ClosedForm<Pieces>;
+
 impl HsriNbs3 {
-    /// Registry name.
-    pub const NAME: &'static str = "hsri_nbs_3";
     /// Pressure distribution of this model.
     pub const PRESSURE: Pressure = Pressure::Parabolic;
-
-    /// The model for `tire` (use [`TireParams::with_rigid_carcass`] for a rigid carcass).
-    #[must_use]
-    pub const fn new(tire: TireParams) -> Self {
-        Self { tire }
-    }
 
     /// Dynamic friction coefficient at `op`: eq. (30) at the full-sliding speed
     /// `Vs = V cos(alpha) sqrt(sx^2 + sy^2)` (Appendix II).
     #[must_use]
     pub fn friction(&self, op: &OperatingPoint) -> f64 {
-        tire_friction(&self.tire, op.sliding_speed())
-    }
-
-    /// Adhesion limit with the static coefficient `mu0`, eq. (118).
-    #[must_use]
-    pub fn adhesion_limit(&self, op: &OperatingPoint, slip: &Slip) -> AdhesionLimit {
-        Self::PRESSURE.static_adhesion_limit(&self.tire, op.fz, slip)
-    }
-
-    /// Limits and the contribution of each region at `op` (checked, `Fz > 0`).
-    #[must_use]
-    pub fn regions(&self, op: &OperatingPoint) -> ThreeRegions {
-        let slip = Slip::new(op, &self.tire);
-        ThreeRegions::new(self.adhesion_limit(op, &slip), &self.contact(op, &slip))
-    }
-
-    /// [`contact`](Self::contact) in any number type, for the tire values `tire`, load
-    /// `fz` and speed `v`.
-    #[inline(always)]
-    #[must_use]
-    #[allow(clippy::type_complexity)] // the region tuple spells out the model's regions
-    pub fn contact_of<'a, T: Scalar, P: TireValues<T>>(
-        &self,
-        tire: &'a P,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Contact<
-        (
-            Adhesion<'a, T, P>,
-            ParabolicTransition<'a, T, P>,
-            Sliding<'a, T, P>,
-        ),
-        T,
-    > {
-        let c = HsriContact::of(tire, Self::PRESSURE, fz, v, *slip);
-        // Reconstructed eq. (120)-(123): parabola through (u_a, v_a), (u_s, v_s)(xi_s)
-        // and 0 at the exit.
-        c.contact(
-            tire,
-            Self::PRESSURE,
-            fz,
-            ParabolicTransition {
-                tire,
-                pressure: Self::PRESSURE,
-                fz,
-                friction: c.friction,
-                q_start: adhesion_limit_stress(&c.slip, c.limit),
-                start: c.limit.fraction,
-                end: c.transition_limit,
-            },
-            Carcass::of(tire),
-        )
-    }
-}
-
-impl Kernel for HsriNbs3 {
-    #[inline(always)]
-    fn forces<T: Scalar>(
-        &self,
-        tire: &impl TireValues<T>,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Forces<T> {
-        self.contact_of(tire, slip, fz, v).forces()
-    }
-}
-
-impl ContactModel for HsriNbs3 {
-    const NAME: &'static str = Self::NAME;
-    const ALIGNING_MOMENT: bool = true;
-    type Regions<'a> = (Adhesion<'a>, ParabolicTransition<'a>, Sliding<'a>);
-
-    fn tire(&self) -> &TireParams {
-        &self.tire
-    }
-
-    fn with_tire(&self, tire: TireParams) -> Self {
-        Self { tire }
-    }
-
-    /// The contact at `op` (checked, `Fz > 0`): adhesion, transition and sliding
-    /// regions of the HSRI three-region contact, the tire's carcass springs.
-    #[inline(always)]
-    fn contact(&self, op: &OperatingPoint, slip: &Slip) -> Contact<Self::Regions<'_>> {
-        self.contact_of(&self.tire, slip, op.fz, op.v)
+        tire_friction(self.tire(), op.sliding_speed())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::TractionModel;
+    use crate::params::TireParams;
     use crate::traction::TractionMode;
 
     #[test]

@@ -27,20 +27,90 @@
 //! Derivation: `docs/derivations/04-sakai.md`.
 
 use crate::error::Error;
-use crate::kernel::{Forces, Kernel};
-use crate::model::ContactModel;
+use crate::kernel::Given;
+use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::operating::OperatingPoint;
-use crate::params::{TireParams, TireValues};
-use crate::pressure::{AdhesionLimit, Pressure};
-use crate::regions::{tread_stiffness, Carcass, Contact, LinearRegion, RelaxingSliding};
+use crate::params::TireValues;
+use crate::pressure::Pressure;
+use crate::regions::{tread_stiffness, Carcass, Contact, LinearRegion, Regions, RelaxingSliding};
 use crate::scalar::Scalar;
 use crate::slip::Slip;
 
-/// The Sakai model. See the [module documentation](self).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sakai {
-    tire: TireParams,
+/// The pieces of the Sakai model (the table above); [`Sakai`] is the model for one tire
+/// (it uses `mu0`, `mu_x`, `mu_y`, `Cs`, `Calpha`, `L` and `Ky`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Pieces;
+
+impl ContactModel for Pieces {
+    const NAME: &'static str = "sakai";
+
+    /// eq. (113): the rigid tread base translates laterally on `Ky`; `1/Kx = 0`, so the
+    /// term is `-Fx Fy / Ky` (eq. 117).
+    #[inline(always)]
+    fn carcass<T: Scalar>(&self, tire: &impl TireValues<T>) -> Carcass<T> {
+        Carcass::Springs {
+            kx: T::cst(f64::INFINITY),
+            ky: tire.carcass_stiffness_y(),
+        }
+    }
+
+    /// Adhesion up to the limit of eq. (103)-(105) (the elastic stress `(kx u, ky v)`
+    /// reaches `mu0 qz`, "the last term of (101)" and the beam deflection neglected;
+    /// identical to Goodyear's eq. 85): the stresses of eq. (110) with the moment
+    /// displacements `u = 0`, `v = xi tan(alpha)` (eq. 114); sliding: orthotropic
+    /// friction along the sliding velocity, `v` decreasing linearly from its
+    /// adhesion-limit value to zero at the exit (Figure 21). Constant friction: the speed
+    /// does not enter.
+    #[inline(always)]
+    fn contact<T: Scalar, P: TireValues<T>>(
+        &self,
+        at: Given<'_, T, P>,
+    ) -> Contact<impl Regions<T>, T> {
+        let (tire, slip) = (at.tire, at.slip);
+        let limit = Sakai::PRESSURE.static_adhesion_limit(tire, at.fz, slip);
+        let (a, l) = (limit.fraction, tire.contact_length());
+        let adhesion = LinearRegion {
+            tire,
+            stress_gradient: adhesion_gradient(tire, slip),
+            displacement_gradient: (T::cst(0.0), slip.sy),
+            end: a,
+        };
+        let sliding = RelaxingSliding {
+            tire,
+            pressure: Sakai::PRESSURE,
+            fz: at.fz,
+            friction: friction_of(tire, slip),
+            start: a,
+            start_displacement: (T::cst(0.0), a * l * slip.sy),
+        };
+        Contact {
+            regions: (adhesion, sliding),
+            pressure: Sakai::PRESSURE,
+            adhesion_limit: limit,
+            transition_limit: a,
+        }
+    }
 }
+
+/// [`Sakai::friction_vector`] in any number type.
+#[inline(always)]
+fn friction_of<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
+    let (c, s) = slip.sliding_direction;
+    (tire.sliding_friction_x() * c, tire.sliding_friction_y() * s)
+}
+
+/// Adhesion-region stress gradients of eq. (110) scaled by `L^2`,
+/// `G = L^2 d(w q)/dxi` \[force\] (finite: call only with an adhesion region, i.e.
+/// short of lock): `2 Cs sx/(1-sx)` and `2 Calpha sy/(1-sx) + tan(alpha) 2 Cs sx/(1-sx)`
+/// (`w kx L^2 = 2 Cs`, eq. 40; no `1/L^2` that a tiny contact length could overflow).
+fn adhesion_gradient<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
+    let gx = tire.braking_stiffness() * 2.0 * slip.sx_rolling;
+    let gy = tire.cornering_stiffness() * 2.0 * slip.sy_rolling + slip.sy * gx;
+    (gx, gy)
+}
+
+/// The Sakai model: `Sakai::new(tire)`. See the [module documentation](self).
+pub type Sakai = ClosedForm<Pieces>;
 
 /// The jumps of the Sakai fields at the adhesion limit `xi_a` (value just behind minus
 /// value just ahead), eq. (106)-(110). All zero where no adhesion limit lies inside the
@@ -61,100 +131,14 @@ pub struct Discontinuity {
 }
 
 impl Sakai {
-    /// Registry name.
-    pub const NAME: &'static str = "sakai";
     /// Pressure distribution of this model (eq. 83, 102).
     pub const PRESSURE: Pressure = Pressure::Parabolic;
-
-    /// The model for `tire` (uses `mu0`, `mu_x`, `mu_y`, `Cs`, `Calpha`, `L` and `Ky`).
-    #[must_use]
-    pub const fn new(tire: TireParams) -> Self {
-        Self { tire }
-    }
-
-    /// Adhesion limit, eq. (103)-(105): the elastic stress `(kx u, ky v)` reaches
-    /// `mu0 qz`, "the last term of (101)" (the tractive-effort part) and the beam
-    /// deflection neglected; identical to Goodyear's eq. (85).
-    #[must_use]
-    pub fn adhesion_limit(&self, op: &OperatingPoint, slip: &Slip) -> AdhesionLimit {
-        Self::PRESSURE.static_adhesion_limit(&self.tire, op.fz, slip)
-    }
 
     /// Orthotropic sliding friction vector `(mu_x cos(theta), mu_y sin(theta))`, with
     /// `theta` the slide angle of Figure 20 (`cos = sx/sqrt(sx^2+sy^2)`, eq. 106).
     #[must_use]
     pub fn friction_vector(&self, slip: &Slip) -> (f64, f64) {
-        Self::friction_of(&self.tire, slip)
-    }
-
-    /// [`friction_vector`](Self::friction_vector) in any number type.
-    #[inline(always)]
-    fn friction_of<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
-        let (c, s) = slip.sliding_direction;
-        (tire.sliding_friction_x() * c, tire.sliding_friction_y() * s)
-    }
-
-    /// Adhesion-region stress gradients of eq. (110) scaled by `L^2`,
-    /// `G = L^2 d(w q)/dxi` \[force\] (finite: call only with an adhesion region, i.e.
-    /// short of lock): `2 Cs sx/(1-sx)` and `2 Calpha sy/(1-sx) + tan(alpha) 2 Cs sx/(1-sx)`
-    /// (`w kx L^2 = 2 Cs`, eq. 40; no `1/L^2` that a tiny contact length could overflow).
-    fn adhesion_gradient<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
-        let gx = tire.braking_stiffness() * 2.0 * slip.sx_rolling;
-        let gy = tire.cornering_stiffness() * 2.0 * slip.sy_rolling + slip.sy * gx;
-        (gx, gy)
-    }
-
-    /// The carcass of eq. (113) in any number type: the rigid tread base translates on
-    /// `Ky` only (`1/Kx = 0`).
-    #[inline(always)]
-    fn carcass_of<T: Scalar>(tire: &impl TireValues<T>) -> Carcass<T> {
-        Carcass::Springs {
-            kx: T::cst(f64::INFINITY),
-            ky: tire.carcass_stiffness_y(),
-        }
-    }
-
-    /// [`contact`](Self::contact) in any number type, for the tire values `tire` and
-    /// load `fz` (constant friction: the speed `v` does not enter).
-    #[inline(always)]
-    #[must_use]
-    #[allow(clippy::type_complexity)] // the region tuple spells out the model's regions
-    pub fn contact_of<'a, T: Scalar, P: TireValues<T>>(
-        &self,
-        tire: &'a P,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Contact<(LinearRegion<'a, T, P>, RelaxingSliding<'a, T, P>), T> {
-        let _ = v;
-        let a = Self::PRESSURE
-            .static_adhesion_limit(tire, fz, slip)
-            .fraction;
-        let l = tire.contact_length();
-        Contact {
-            regions: (
-                LinearRegion {
-                    tire,
-                    stress_gradient: Self::adhesion_gradient(tire, slip),
-                    displacement_gradient: (T::cst(0.0), slip.sy),
-                    end: a,
-                },
-                RelaxingSliding {
-                    tire,
-                    pressure: Self::PRESSURE,
-                    fz,
-                    friction: Self::friction_of(tire, slip),
-                    start: a,
-                    start_displacement: (T::cst(0.0), a * l * slip.sy),
-                },
-            ),
-            carcass: Some(Self::carcass_of(tire)),
-            pressure: Self::PRESSURE,
-            fz,
-            contact_length: l,
-            adhesion_limit: a,
-            transition_limit: a,
-        }
+        friction_of(self.tire(), slip)
     }
 
     /// The stress and displacement jumps at the adhesion limit (eq. 106-110), a
@@ -174,16 +158,17 @@ impl Sakai {
         if op.fz == 0.0 {
             return Ok(Discontinuity::default());
         }
-        let slip = Slip::new(op, &self.tire);
+        let slip = Slip::new(op, self.tire());
         let limit = self.adhesion_limit(op, &slip);
         let a = limit.fraction;
         if a <= 0.0 || a >= 1.0 {
             return Ok(Discontinuity::default());
         }
-        let l = self.tire.contact_length();
+        let tire = self.tire();
+        let l = tire.contact_length();
         let xa = a * l;
-        let (kx, ky) = tread_stiffness(&self.tire);
-        let (gx, gy) = Self::adhesion_gradient(&self.tire, &slip);
+        let (kx, ky) = tread_stiffness(tire);
+        let (gx, gy) = adhesion_gradient(tire, &slip);
         // Just ahead of xi_a: eq. (98)-(99) displacements, eq. (110) stresses.
         let (u1, v1) = (xa * slip.sx_rolling, xa * slip.sy_rolling);
         let (qx1, qy1) = (a * gx / l, a * gy / l);
@@ -200,52 +185,10 @@ impl Sakai {
     }
 }
 
-impl Kernel for Sakai {
-    #[inline(always)]
-    fn forces<T: Scalar>(
-        &self,
-        tire: &impl TireValues<T>,
-        slip: &Slip<T>,
-        fz: T,
-        v: T,
-    ) -> Forces<T> {
-        self.contact_of(tire, slip, fz, v).forces()
-    }
-}
-
-impl ContactModel for Sakai {
-    const NAME: &'static str = Self::NAME;
-    const ALIGNING_MOMENT: bool = true;
-    type Regions<'a> = (LinearRegion<'a>, RelaxingSliding<'a>);
-
-    fn tire(&self) -> &TireParams {
-        &self.tire
-    }
-
-    fn with_tire(&self, tire: TireParams) -> Self {
-        Self { tire }
-    }
-
-    /// eq. (113): the rigid tread base translates laterally on `Ky`; `1/Kx = 0`, so the
-    /// term is `-Fx Fy / Ky` (eq. 117).
-    fn carcass(&self) -> Carcass {
-        Self::carcass_of(&self.tire)
-    }
-
-    /// The contact at `op` (checked, `Fz > 0`). Adhesion: the stresses of eq. (110)
-    /// with the moment displacements `u = 0`, `v = xi tan(alpha)` (eq. 114); sliding:
-    /// orthotropic friction along the sliding velocity, `v` decreasing linearly from its
-    /// adhesion-limit value to zero at the exit (Figure 21); the rigid beam on `Ky`.
-    #[inline(always)]
-    fn contact(&self, op: &OperatingPoint, slip: &Slip) -> Contact<Self::Regions<'_>> {
-        self.contact_of(&self.tire, slip, op.fz, op.v)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::TractionModel;
+    use crate::params::TireParams;
     use crate::traction::TractionMode;
 
     #[test]

@@ -8,9 +8,8 @@ use super::{carcass_moment, RegionForces};
 use crate::kernel::Forces;
 use crate::params::{TireParams, TireValues};
 use crate::patch::{PatchPoint, Region};
-use crate::pressure::Pressure;
+use crate::pressure::{AdhesionLimit, Pressure};
 use crate::scalar::Scalar;
-use crate::traction::Traction;
 
 /// The tread field at one point of a region: stress line loads and displacements.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -65,6 +64,9 @@ pub trait Regions<T: Scalar = f64> {
     /// The sum of the regions' integrals.
     fn total(&self) -> RegionForces<T>;
 
+    /// The sum of the integrals of the regions of kind `kind` (zero without one).
+    fn integral_of(&self, kind: Region) -> RegionForces<T>;
+
     /// The kind and field of the region that holds `xi` on a contact of length `l`:
     /// the first non-empty one whose span ends after `xi` (`xi < end L`), else (at the
     /// exit) the last non-empty one.
@@ -77,6 +79,15 @@ fn holds<T: Scalar>(span: (T, T), l: T, xi: T) -> bool {
     span.0.re() < span.1.re() && xi.re() < (span.1 * l).re()
 }
 
+/// `region`'s integral if it is of kind `kind`, else zero.
+fn integral_if<T: Scalar, R: RegionValue<T>>(region: &R, kind: Region) -> RegionForces<T> {
+    if R::REGION == kind {
+        region.integral()
+    } else {
+        RegionForces::zero()
+    }
+}
+
 /// Whether `span` is non-empty.
 #[inline(always)]
 fn non_empty<T: Scalar>(span: (T, T)) -> bool {
@@ -87,6 +98,10 @@ impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>> Regions<T> for (A, B) {
     #[inline(always)]
     fn total(&self) -> RegionForces<T> {
         self.0.integral() + self.1.integral()
+    }
+
+    fn integral_of(&self, kind: Region) -> RegionForces<T> {
+        integral_if(&self.0, kind) + integral_if(&self.1, kind)
     }
 
     fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>) {
@@ -102,6 +117,10 @@ impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>, C: RegionValue<T>> Regions
     #[inline(always)]
     fn total(&self) -> RegionForces<T> {
         self.0.integral() + self.1.integral() + self.2.integral()
+    }
+
+    fn integral_of(&self, kind: Region) -> RegionForces<T> {
+        integral_if(&self.0, kind) + integral_if(&self.1, kind) + integral_if(&self.2, kind)
     }
 
     fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>) {
@@ -167,61 +186,48 @@ impl<T: Scalar> Carcass<T> {
     }
 }
 
-/// A model's contact at one operating point: regions, carcass and limits.
-/// `T` is the kernels' number type ([`Scalar`]).
+/// A model's contact at one operating point: its regions, its pressure distribution and
+/// its limits. The carcass is the model's own ([`ContactModel::carcass`](crate::model::ContactModel::carcass)),
+/// added by [`forces`](Contact::forces). `T` is the kernels' number type ([`Scalar`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Contact<R, T = f64> {
     /// The regions, from the contact entry to the exit.
     pub regions: R,
-    /// The carcass term; `None` for a model that defines no aligning moment.
-    pub carcass: Option<Carcass<T>>,
     /// The pressure distribution.
     pub pressure: Pressure,
-    /// `Fz` \[force\].
-    pub fz: T,
-    /// `L` \[length\].
-    pub contact_length: T,
-    /// `xi_a / L`.
-    pub adhesion_limit: T,
+    /// The adhesion limit: `xi_a / L` and the stress there.
+    pub adhesion_limit: AdhesionLimit<T>,
     /// `xi_s / L` (equal to `xi_a / L` without a transition region).
     pub transition_limit: T,
 }
 
 impl<T: Scalar, R: Regions<T>> Contact<R, T> {
-    /// Forces, moment (tread part plus carcass) and limits: the sum of the regions'
-    /// integrals, in any number type.
+    /// Forces, moment (tread part plus the `carcass` term; `None` for a model that
+    /// defines no aligning moment) and limits: the sum of the regions' integrals, in any
+    /// number type.
     #[inline(always)]
     #[must_use]
-    pub fn forces(&self) -> Forces<T> {
+    pub fn forces(&self, carcass: Option<Carcass<T>>) -> Forces<T> {
         let f = self.regions.total();
         Forces {
             fx: f.fx,
             fy: f.fy,
-            mz: self.carcass.map(|c| f.mz + c.moment(f.fx, f.fy)),
-            adhesion_limit: self.adhesion_limit,
+            mz: carcass.map(|c| f.mz + c.moment(f.fx, f.fy)),
+            adhesion_limit: self.adhesion_limit.fraction,
             transition_limit: self.transition_limit,
         }
     }
 }
 
 impl<R: Regions> Contact<R> {
-    /// Forces, moment (tread part plus carcass), limits and mode: the sum of the
-    /// regions' integrals.
-    #[inline(always)]
+    /// The fields at `xi` \[length\], `0 <= xi <= L`, at load `fz` on a contact of length
+    /// `l`: the pressure and the field of the region that holds `xi`.
     #[must_use]
-    pub fn traction(&self) -> Traction {
-        self.forces().traction()
-    }
-
-    /// The fields at `xi` \[length\], `0 <= xi <= L`: the pressure and the field of the
-    /// region that holds `xi`.
-    #[must_use]
-    pub fn patch_point(&self, xi: f64) -> PatchPoint {
-        let l = self.contact_length;
+    pub fn patch_point(&self, xi: f64, fz: f64, l: f64) -> PatchPoint {
         let (region, p) = self.regions.locate(l, xi);
         PatchPoint {
             xi,
-            pressure: self.pressure.line_load(self.fz, l, xi),
+            pressure: self.pressure.line_load(fz, l, xi),
             qx: p.qx,
             qy: p.qy,
             u: p.u,

@@ -23,7 +23,7 @@ use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
 use crate::pressure::{AdhesionLimit, Pressure};
 use crate::regions::{
-    tread_stiffness, Adhesion, Carcass, Contact, RegionForces, RegionValue, Sliding, TreadPoint,
+    tread_stiffness, Adhesion, Contact, RegionForces, RegionValue, Sliding, TreadPoint,
 };
 use crate::scalar::Scalar;
 use crate::slip::Slip;
@@ -77,7 +77,7 @@ impl<T: Scalar> HsriContact<T> {
 impl<T: Scalar> HsriContact<T> {
     /// The three-region contact with the model's `transition` region between the
     /// adhesion region (up to `xi_a`) and the fully developed sliding region (from
-    /// `xi_s`, stress `mu qz (cos theta, sin theta)`, eq. 51-52), and its `carcass`.
+    /// `xi_s`, stress `mu qz (cos theta, sin theta)`, eq. 51-52).
     #[inline(always)]
     #[must_use]
     #[allow(clippy::type_complexity)] // the region tuple spells out the three regions
@@ -87,7 +87,6 @@ impl<T: Scalar> HsriContact<T> {
         pressure: Pressure,
         fz: T,
         transition: R,
-        carcass: Carcass<T>,
     ) -> Contact<(Adhesion<'a, T, P>, R, Sliding<'a, T, P>), T> {
         let s = self.transition_limit;
         Contact {
@@ -106,11 +105,8 @@ impl<T: Scalar> HsriContact<T> {
                     start: s,
                 },
             ),
-            carcass: Some(carcass),
             pressure,
-            fz,
-            contact_length: tire.contact_length(),
-            adhesion_limit: self.limit.fraction,
+            adhesion_limit: self.limit,
             transition_limit: s,
         }
     }
@@ -415,23 +411,6 @@ pub struct ThreeRegions {
 }
 
 impl ThreeRegions {
-    /// The limits and region integrals of a three-region `contact` with adhesion limit
-    /// `limit`.
-    #[must_use]
-    pub fn new<A: RegionValue, B: RegionValue, C: RegionValue>(
-        limit: AdhesionLimit,
-        contact: &Contact<(A, B, C)>,
-    ) -> Self {
-        let (a, t, s) = &contact.regions;
-        Self {
-            adhesion_limit: limit,
-            transition_limit: contact.transition_limit,
-            adhesion: a.integral(),
-            transition: t.integral(),
-            sliding: s.integral(),
-        }
-    }
-
     /// Sum of the three regions (tread part of the moment).
     #[must_use]
     pub fn total(&self) -> RegionForces {
