@@ -159,7 +159,7 @@ pub trait TractionModel {
 /// The pieces of a model built from contact regions: its name and its contact from the
 /// slip state ([`Contact`]: regions with their fields and integrals, pressure, limits),
 /// written once for any number type, and its carcass. [`ClosedForm`]`<M>` is the model
-/// for one tire; [`TractionModel`] and [`Kernel`](crate::Kernel) follow for it: the
+/// for one tire; [`TractionModel`] and [`Kernel`] follow for it: the
 /// kernel sums the regions' integrals and adds the carcass term, the patch fields are the
 /// field of the region that holds `xi`, and the checked, slice and SIMD evaluations are
 /// provided on top. The five models of the report are contact models.

@@ -130,7 +130,7 @@ impl Goodyear {
     ///
     /// `Mz = L sy/(1-sx) [Calpha a^3/6 + (Calpha - Cs) sx/(1-sx) (1 + 2a + 3a^2 + 4a^3)/15]`.
     ///
-    /// Equal to the model's moment ([`TractionModel::evaluate`](crate::TractionModel::evaluate)) while an adhesion region
+    /// Equal to the model's moment ([`TractionModel::evaluate`]) while an adhesion region
     /// exists (`a > 0`). In full sliding the simplification `mu0 Fz = |S|/(3(1-a))` no
     /// longer holds and this value exceeds the model's by the factor
     /// `(|S|/(3 mu0 Fz))^2`, diverging toward lock. Provided to reproduce the report's

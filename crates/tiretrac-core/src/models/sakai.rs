@@ -21,7 +21,7 @@
 //! Moment (eq. 115-117): `Mz = M' + M'' - Fx Fy/Ky` with
 //! `M' = -(L/6) sy/(1-sx) a^2 [3 (Calpha + Cs sx) - 4 Calpha a]` and
 //! `M'' = (L/2) Fz a (1-a)^2 [3 mu_y sin(theta) a - mu_x cos(theta) tan(alpha) (1+3a)]`
-//! (computed in the code as the two region integrals). [`TractionModel::field_unchecked`](crate::TractionModel::field_unchecked) returns the
+//! (computed in the code as the two region integrals). [`TractionModel::field_unchecked`] returns the
 //! stresses of eq. (110) (those of the forces) with the displacements of eq. (114)
 //! (those of the moment), so that integrating it reproduces forces and moment.
 //! Derivation: `docs/derivations/04-sakai.md`.

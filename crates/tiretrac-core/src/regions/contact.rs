@@ -1,6 +1,6 @@
 //! A contact as one value: its regions (each with its pointwise field and its closed-form
-//! integral, [`RegionValue`]), its carcass term and its limits. A model builds it from
-//! the slip state; [`Contact::traction`] sums the integrals and adds the carcass term,
+//! integral, [`RegionValue`]), its pressure and its limits. A model builds it from
+//! the slip state; [`Contact::forces`] sums the integrals and adds the model's carcass term,
 //! [`Contact::patch_point`] evaluates the field of the region that holds `xi`. So the
 //! forces, the moment and the patch pictures come from one description.
 
