@@ -15,7 +15,7 @@
 
 use crate::batch::{drive, BatchSummary, Inputs, OnInvalid, Outputs, Staged, StagedOut, BLOCK};
 use crate::error::BatchError;
-use crate::kernel::Kernel;
+use crate::kernel::{Given, Kernel};
 use crate::model::{overflow, TractionModel};
 use crate::operating::in_domain;
 use crate::slip::Slip;
@@ -77,7 +77,13 @@ pub(crate) fn lane_block<M: Kernel + ?Sized, const N: usize, const MOMENT: bool>
         let fz = Lanes(core::array::from_fn(|i| input(i).2));
         let v = Lanes(core::array::from_fn(|i| input(i).3));
         let slip = Slip::of(sx, alpha, &tire);
-        let f = model.forces_with::<Lanes<N>, MOMENT>(&tire, &slip, fz, v);
+        let at = Given {
+            tire: &tire,
+            slip: &slip,
+            fz,
+            v,
+        };
+        let f = model.forces_with::<Lanes<N>, LaneTire<'_>, MOMENT>(at);
         let mz = f.mz.unwrap_or(Lanes::splat(f64::NAN));
         let mode: [u8; N] = core::array::from_fn(|i| {
             TractionMode::from_limits(f.adhesion_limit.0[i], f.transition_limit.0[i]).code()
@@ -311,7 +317,14 @@ mod tests {
             Ok(t) => Ok(Traction { mz: None, ..t }),
             Err(e) if e == overflow(model.name()) => {
                 let tire = model.tire();
-                let f: Forces = model.forces(tire, &Slip::new(op, tire), op.fz, op.v);
+                let slip = Slip::new(op, tire);
+                let at = Given {
+                    tire,
+                    slip: &slip,
+                    fz: op.fz,
+                    v: op.v,
+                };
+                let f: Forces = model.forces(at);
                 let t = f.traction();
                 if t.fx.is_finite() && t.fy.is_finite() {
                     Ok(Traction { mz: None, ..t })
