@@ -3,6 +3,8 @@
 //! - `scalar/<model>/<scenario>`: one `traction()` call through `AnyModel` for every model
 //!   of `MODEL_NAMES` (later models appear without code here), at one operating point of
 //!   each scenario the model has (every traction mode, lock, driving);
+//!   `scalar/<model>/mix` the same over a mix of points of every scenario in turn
+//!   (throughput in evaluations);
 //!   `scalar/<model>:concrete/...` the same through the concrete type (no dispatch);
 //!   `scalar/floor/...` the hand-written closed form.
 //! - `batch/<n>/<impl>`: `n` = 1e3 and 1e6 mixed points through the floor, the slice API
@@ -39,6 +41,27 @@ fn representative<M: TractionModel + ?Sized>(m: &M) -> Vec<(&'static str, Operat
         .collect()
 }
 
+/// Points per scenario in [`mix`].
+const MIX_PER_SCENARIO: usize = 8;
+
+/// `MIX_PER_SCENARIO` evenly spaced points of every scenario the model has (every
+/// traction mode, lock, driving), interleaved: one scenario after the other.
+fn mix<M: TractionModel + ?Sized>(m: &M) -> Vec<OperatingPoint> {
+    let per: Vec<Vec<OperatingPoint>> = SCENARIOS
+        .iter()
+        .filter(|s| s.name != "mixed")
+        .map(|s| {
+            let p = scenario_points(m, s);
+            let k = MIX_PER_SCENARIO.min(p.len());
+            (0..k).map(|i| p[(2 * i + 1) * p.len() / (2 * k)]).collect()
+        })
+        .filter(|p: &Vec<OperatingPoint>| !p.is_empty())
+        .collect();
+    (0..MIX_PER_SCENARIO)
+        .flat_map(|i| per.iter().filter_map(move |p| p.get(i).copied()))
+        .collect()
+}
+
 fn scalar(c: &mut Criterion) {
     for name in MODEL_NAMES {
         let Some(any) = AnyModel::from_name(name, tire()) else {
@@ -50,6 +73,20 @@ fn scalar(c: &mut Criterion) {
                 b.iter(|| any.evaluate(black_box(op)))
             });
         }
+        g.finish();
+        // A mix of points of every scenario in turn (the branch predictor sees the
+        // modes change from one call to the next, as in a simulator sweeping many
+        // wheels): time per iteration / MIX_LEN = time per evaluation.
+        let mix = mix(&any);
+        let mut g = c.benchmark_group(format!("scalar/{name}"));
+        g.throughput(Throughput::Elements(mix.len() as u64));
+        g.bench_function("mix", |b| {
+            b.iter(|| {
+                for op in &mix {
+                    let _ = black_box(any.evaluate(black_box(op)));
+                }
+            })
+        });
         g.finish();
     }
     // Concrete types: one line per model.

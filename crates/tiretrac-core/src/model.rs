@@ -1,11 +1,11 @@
 //! The trait every traction model implements.
 
 use crate::error::{BatchError, DomainError, Error};
-use crate::operating::OperatingPoint;
+use crate::operating::{in_domain, OperatingPoint};
 use crate::params::TireParams;
 use crate::patch::PatchPoint;
 use crate::regions::{Carcass, Contact, Regions};
-use crate::slip::Slip;
+use crate::slip::{sin_cos_half_pi, Slip};
 use crate::traction::Traction;
 
 /// A tire traction model: tire parameters in, forces, moment, limits and mode out.
@@ -91,12 +91,22 @@ pub trait TractionModel {
     // lets a caller's loop keep the result in registers.
     #[inline(always)]
     fn evaluate(&self, op: &OperatingPoint) -> Result<Traction, Error> {
-        op.check(self.name())?;
-        if op.fz == 0.0 {
-            return Ok(Traction::no_contact(self.has_aligning_moment()));
+        let (sx, alpha, fz, v) = (op.sx, op.alpha, op.fz, op.v);
+        // One test for the common case, inside the domain and on the ground; the rest
+        // (the wheel off the ground, every domain error) out of line.
+        if !(in_domain(sx, alpha, fz, v) & (fz != 0.0)) {
+            return outside_or_off_ground(op, self.name(), self.has_aligning_moment());
         }
-        let slip = Slip::new(op, self.tire());
-        finite_or_overflow(self.name(), self.evaluate_unchecked(op, &slip)?)
+        // `Slip::new` without its test of the slip-angle range: `in_domain` has made
+        // `|alpha| < 90 deg`, where `sin_cos` is `sin_cos_half_pi`.
+        let (sin_alpha, cos_alpha) = sin_cos_half_pi(alpha);
+        let slip = Slip::from_trig(sx, sin_alpha, cos_alpha, self.tire());
+        let t = self.evaluate_unchecked(op, &slip)?;
+        if t.is_finite() {
+            Ok(t)
+        } else {
+            Err(overflow(self.name()))
+        }
     }
 
     /// The contact-patch fields at `xi` \[length\], checked; outside `0..=L` (or with
@@ -235,8 +245,23 @@ pub(crate) fn finite_or_overflow(model: &'static str, t: Traction) -> Result<Tra
     }
 }
 
+/// [`TractionModel::evaluate`] at a point that is outside the common domain or off the
+/// ground (`fz = 0`): the domain error of [`OperatingPoint::check`], else no contact.
+/// Out of line and cold, so the evaluation of ordinary points carries none of it.
+#[cold]
+#[inline(never)]
+fn outside_or_off_ground(
+    op: &OperatingPoint,
+    model: &'static str,
+    has_aligning_moment: bool,
+) -> Result<Traction, Error> {
+    op.check(model)?;
+    Ok(Traction::no_contact(has_aligning_moment))
+}
+
 /// The error for a result beyond the floating-point range (never a silent inf or NaN).
 #[cold]
+#[inline(never)]
 pub(crate) fn overflow(model: &'static str) -> Error {
     Error::OutOfDomain {
         model,

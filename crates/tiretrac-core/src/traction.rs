@@ -111,7 +111,12 @@ impl Traction {
     #[inline]
     #[must_use]
     pub fn is_finite(&self) -> bool {
-        self.fx.is_finite() && self.fy.is_finite() && self.mz.is_none_or(f64::is_finite)
+        // One comparison for all three values (no branch per value).
+        let mz = match self.mz {
+            Some(m) => zero_if_finite(m),
+            None => 0.0,
+        };
+        zero_if_finite(self.fx) + zero_if_finite(self.fy) + mz == 0.0
     }
 
     /// The result for a wheel off the ground (`Fz = 0`): no force, and a zero moment
@@ -127,6 +132,13 @@ impl Traction {
             mode: TractionMode::NoContact,
         }
     }
+}
+
+/// `x - x`: 0 for a finite `x`, NaN for an infinite or NaN one.
+#[inline(always)]
+#[allow(clippy::eq_op)] // the point of the expression: inf - inf and NaN - NaN are NaN
+fn zero_if_finite(x: f64) -> f64 {
+    x - x
 }
 
 #[cfg(test)]
@@ -148,6 +160,37 @@ mod tests {
         assert_eq!(TractionMode::from_limits(0.0, 0.0), CompleteSliding);
         for (i, m) in TractionMode::ALL.iter().enumerate() {
             assert_eq!(usize::from(m.code()), i);
+        }
+    }
+
+    #[test]
+    fn finite_means_both_forces_and_the_moment() {
+        let t = Traction {
+            fx: -f64::MAX,
+            fy: 2.0,
+            mz: Some(f64::MIN_POSITIVE),
+            adhesion_limit: 0.5,
+            transition_limit: 0.5,
+            mode: TractionMode::AdhesionSliding,
+        };
+        assert!(t.is_finite());
+        assert!(Traction { mz: None, ..t }.is_finite());
+        // The limits are not results that can overflow; only the forces and moment count.
+        assert!(Traction {
+            adhesion_limit: f64::NAN,
+            ..t
+        }
+        .is_finite());
+        for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            assert!(!Traction { fx: bad, ..t }.is_finite());
+            assert!(!Traction { fy: bad, ..t }.is_finite());
+            assert!(!Traction { mz: Some(bad), ..t }.is_finite());
+            assert!(!Traction {
+                fx: bad,
+                mz: None,
+                ..t
+            }
+            .is_finite());
         }
     }
 }

@@ -340,13 +340,30 @@ macro_rules! model_registry {
             fn carcass(&self) -> $crate::regions::Carcass {
                 match self { $(AnyModel::$variant(m) => $crate::TractionModel::carcass(m),)* }
             }
-            // Hot path: dispatch once, then the concrete model's inlined code.
+            // Hot path: dispatch once, then the concrete model's checked evaluation, one
+            // function per model (so each saves only the registers its own kernel
+            // uses, and the dispatch itself is small enough to inline into a caller).
             #[inline]
             fn evaluate(
                 &self,
                 op: &$crate::OperatingPoint,
             ) -> ::core::result::Result<$crate::Traction, $crate::Error> {
-                match self { $(AnyModel::$variant(m) => $crate::TractionModel::evaluate(m, op),)* }
+                #[inline(never)]
+                fn checked<M: $crate::TractionModel>(
+                    m: &M,
+                    op: &$crate::OperatingPoint,
+                ) -> ::core::result::Result<$crate::Traction, $crate::Error> {
+                    $crate::TractionModel::evaluate(m, op)
+                }
+                match self { $(AnyModel::$variant(m) => checked(m, op),)* }
+            }
+            // Many points: dispatch once, then the concrete model's loop.
+            fn evaluate_into(
+                &self,
+                ops: &[$crate::OperatingPoint],
+                out: &mut [$crate::Traction],
+            ) -> ::core::result::Result<(), $crate::BatchError> {
+                match self { $(AnyModel::$variant(m) => $crate::TractionModel::evaluate_into(m, ops, out),)* }
             }
         }
     };
