@@ -20,6 +20,7 @@ PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261213}" cargo test --workspace
 
 step "tiretrac-core without default features (no_std, no std::error::Error)"
 cargo build -p tiretrac-core --no-default-features
+cargo build -p tiretrac-core --no-default-features --features simd
 
 step "rustdoc (warnings are errors)"
 RUSTDOCFLAGS="-D warnings" cargo doc -p tiretrac-core --no-deps

@@ -5,8 +5,10 @@
 //!   each scenario the model has (every traction mode, lock, driving);
 //!   `scalar/<model>:concrete/...` the same through the concrete type (no dispatch);
 //!   `scalar/floor/...` the hand-written closed form.
-//! - `batch/<n>/<impl>`: `n` = 1e3 and 1e6 mixed points through the floor, the slice API
-//!   (concrete and `AnyModel`), `traction_into`, and the SIMD slice API.
+//! - `batch/<n>/<model>[:concrete|:generic_simd]/<kernel>`: `n` = 1e3 and 1e6 mixed points
+//!   through the slice API with every kernel the CPU runs (`Isa::available`: `scalar`,
+//!   `simd`, `avx2`, `avx512`), through `AnyModel` and the concrete types;
+//!   `batch/<n>/hsri_nbs_1:baselines/...` the floor and `traction_into`.
 //!
 //! Under `cargo test` (no `--bench`), criterion runs every benchmark once as a test.
 #![allow(missing_docs)]
@@ -17,10 +19,9 @@ use std::time::Duration;
 use tiretrac_benches::{cycle, scenario_points, Floor, Generic, Soa, SCENARIOS};
 use tiretrac_core::batch::EvaluateSlices;
 use tiretrac_core::batch::{Column, Inputs, OnInvalid, Outputs};
-use tiretrac_core::simd::EvaluateSimd;
 use tiretrac_core::{
-    AnyModel, HsriNbs1, HsriNbs2, HsriNbs3, OperatingPoint, TireParams, Traction, TractionModel,
-    MODEL_NAMES,
+    AnyModel, HsriNbs1, HsriNbs2, HsriNbs3, Isa, OperatingPoint, TireParams, Traction,
+    TractionModel, MODEL_NAMES,
 };
 
 fn tire() -> TireParams {
@@ -128,12 +129,15 @@ fn batch_group<M: TractionModel + 'static>(c: &mut Criterion, label: &str, m: &M
     if n >= 100_000 {
         g.sample_size(10).measurement_time(Duration::from_secs(3));
     }
-    g.bench_function("slices", |b| {
-        b.iter(|| m.evaluate_slices(black_box(&inp), &mut out.outputs(), OnInvalid::Fill))
-    });
-    g.bench_function("simd", |b| {
-        b.iter(|| m.evaluate_slices_simd(black_box(&inp), &mut out.outputs(), OnInvalid::Fill))
-    });
+    // Every kernel this CPU runs (`Isa::available`), by name: scalar, simd (the
+    // target's baseline), avx2, avx512; `evaluate_slices` runs the last one.
+    for isa in Isa::available() {
+        g.bench_function(isa.name(), |b| {
+            b.iter(|| {
+                m.evaluate_slices_with(black_box(&inp), &mut out.outputs(), OnInvalid::Fill, isa)
+            })
+        });
+    }
     g.finish();
 }
 

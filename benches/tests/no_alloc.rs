@@ -37,8 +37,9 @@ fn allocations() -> usize {
 use tiretrac_benches::{cycle, grid, Generic};
 use tiretrac_core::batch::EvaluateSlices;
 use tiretrac_core::batch::{Column, Inputs, OnInvalid, Outputs};
-use tiretrac_core::simd::EvaluateSimd;
-use tiretrac_core::{AnyModel, OperatingPoint, TireParams, Traction, TractionModel, MODEL_NAMES};
+use tiretrac_core::{
+    AnyModel, Isa, OperatingPoint, TireParams, Traction, TractionModel, MODEL_NAMES,
+};
 
 #[test]
 fn core_evaluation_does_not_allocate() {
@@ -93,8 +94,11 @@ fn core_evaluation_does_not_allocate() {
                 };
             }
             let _ = m.evaluate_slices(&inputs, &mut out!(), policy);
-            let _ = m.evaluate_slices_simd(&inputs, &mut out!(), policy);
-            let _ = Generic(*m).evaluate_slices_simd(&inputs, &mut out!(), policy);
+            // Every kernel this CPU runs, on the model and on the generic path.
+            for isa in Isa::available() {
+                let _ = m.evaluate_slices_with(&inputs, &mut out!(), policy, isa);
+                let _ = Generic(*m).evaluate_slices_with(&inputs, &mut out!(), policy, isa);
+            }
             for (start, mut chunk) in out!().chunks(300) {
                 if let Some(sub) = inputs.range(start..start + chunk.len()) {
                     let _ = m.evaluate_slices(&sub, &mut chunk, policy);

@@ -1,12 +1,11 @@
 //! A result beyond the floating-point range is a typed error on every evaluation path
-//! (scalar, slice API, SIMD slice API), never an infinite or NaN value. The tyre: huge
+//! (scalar, and the slice API with every kernel the CPU runs), never an infinite or NaN value. The tyre: huge
 //! load on a huge contact with a laterally very soft tread, sliding almost everywhere,
 //! where the exact sliding-region moment `~ Fz^2 mu^2 L/(2 Calpha)` (5e319) is beyond `f64`.
 
 use tiretrac_core::batch::EvaluateSlices;
-use tiretrac_core::batch::{Column, Inputs, OnInvalid, Outputs};
-use tiretrac_core::simd::EvaluateSimd;
-use tiretrac_core::{DomainError, Error, HsriNbs2, TireData, TireParams, TractionModel};
+use tiretrac_core::batch::{Column, Inputs, InvalidPoint, OnInvalid, Outputs};
+use tiretrac_core::{DomainError, Error, HsriNbs2, Isa, TireData, TireParams, TractionModel};
 
 fn extreme() -> (HsriNbs2, [f64; 4]) {
     let tire = TireParams::new(TireData {
@@ -44,7 +43,7 @@ fn every_path_reports_overflow() {
         fz: Column::Scalar(fz),
         v: Column::Scalar(v),
     };
-    for simd in [false, true] {
+    for isa in Isa::available() {
         let (mut fx, mut fy, mut mz, mut mode) = ([0.0; 3], [0.0; 3], [0.0; 3], [0u8; 3]);
         let mut out = Outputs {
             fx: &mut fx,
@@ -54,13 +53,7 @@ fn every_path_reports_overflow() {
             transition_limit: None,
             mode: Some(&mut mode),
         };
-        let run = |out: &mut Outputs<'_>, policy| {
-            if simd {
-                m.evaluate_slices_simd(&inputs, out, policy)
-            } else {
-                m.evaluate_slices(&inputs, out, policy)
-            }
-        };
+        let run = |out: &mut Outputs<'_>, policy| m.evaluate_slices_with(&inputs, out, policy, isa);
         assert_eq!(
             run(&mut out, OnInvalid::Stop).unwrap_err(),
             tiretrac_core::BatchError::Point {
@@ -69,8 +62,14 @@ fn every_path_reports_overflow() {
             }
         );
         let summary = run(&mut out, OnInvalid::Fill).unwrap();
-        assert_eq!(summary.first_invalid, Some((1, want)));
-        assert!(fx[1].is_nan() && mode[1] == 255, "simd = {simd}");
+        assert_eq!(
+            summary.first_invalid,
+            Some(InvalidPoint {
+                index: 1,
+                error: want
+            })
+        );
+        assert!(fx[1].is_nan() && mode[1] == 255, "{isa}");
         assert!(fx
             .iter()
             .zip(&mode)

@@ -3,15 +3,18 @@
 //! (setup only) and subtract it.
 //!
 //! Usage: `count <impl> <model> <scenario> <n>`; `impl` is one of `empty`, `floor`,
-//! `traction` (concrete type, per point), `traction_any` (through `AnyModel`),
-//! `traction_into`.
+//! `floor_sin_cos`, `floor_half_pi`, `traction` (concrete type, per point),
+//! `traction_any` (through `AnyModel`), `traction_into`, `slices` (the slice API on the
+//! concrete type, the kernel it detects), `slices_any` (the same through `AnyModel`),
+//! `scalar`, `simd`, `avx2`, `avx512` (the slice API through `AnyModel` with that
+//! kernel; fails when the CPU, as valgrind emulates it, lacks it: valgrind 3.19 has no
+//! AVX-512) and `generic` (a model type with no kernel of its own, detected kernel).
 use std::hint::black_box;
 use std::process::ExitCode;
 use tiretrac_benches::{cycle, scenario_points, Floor, Generic, Soa, SCENARIOS};
 use tiretrac_core::batch::EvaluateSlices;
 use tiretrac_core::batch::{Column, Inputs, OnInvalid, Outputs};
-use tiretrac_core::simd::EvaluateSimd;
-use tiretrac_core::{AnyModel, HsriNbs1, OperatingPoint, TireParams, Traction, TractionModel};
+use tiretrac_core::{AnyModel, HsriNbs1, Isa, OperatingPoint, TireParams, Traction, TractionModel};
 
 /// The implementations this binary can count.
 const IMPLS: &[&str] = &[
@@ -24,17 +27,20 @@ const IMPLS: &[&str] = &[
     "traction_into",
     "slices",
     "slices_any",
+    "scalar",
     "simd",
-    "simd_any",
-    "simd_generic",
+    "avx2",
+    "avx512",
+    "generic",
 ];
 
 /// Whether `imp` is wired for `model` (the floor and the concrete type exist for
 /// HSRI-NBS-I only).
 fn supports(imp: &str, model: &str) -> bool {
     match imp {
-        "floor" | "floor_sin_cos" | "floor_half_pi" | "traction" | "slices" | "simd"
-        | "simd_generic" => model == HsriNbs1::NAME,
+        "floor" | "floor_sin_cos" | "floor_half_pi" | "traction" | "slices" => {
+            model == HsriNbs1::NAME
+        }
         _ => IMPLS.contains(&imp),
     }
 }
@@ -126,17 +132,17 @@ fn main() -> ExitCode {
         "floor_half_pi" => Floor::new(&tire).run_half_pi(
             &soa.sx, &soa.alpha, &soa.fz, &soa.v, &mut fx, &mut fy, &mut al,
         ),
-        "slices" => slices(&HsriNbs1::new(tire), &soa, &mut fx, &mut fy, &mut al),
-        "simd" => simd(&HsriNbs1::new(tire), &soa, &mut fx, &mut fy, &mut al),
-        "simd_any" => simd(&any, &soa, &mut fx, &mut fy, &mut al),
-        "simd_generic" => simd(
-            &Generic(HsriNbs1::new(tire)),
-            &soa,
-            &mut fx,
-            &mut fy,
-            &mut al,
-        ),
-        "slices_any" => slices(&any, &soa, &mut fx, &mut fy, &mut al),
+        "slices" => slices(&HsriNbs1::new(tire), &soa, &mut fx, &mut fy, &mut al, None),
+        "slices_any" => slices(&any, &soa, &mut fx, &mut fy, &mut al, None),
+        "generic" => slices(&Generic(any), &soa, &mut fx, &mut fy, &mut al, None),
+        name if Isa::from_name(name).is_some() => {
+            let isa = Isa::from_name(name).unwrap_or(Isa::Scalar);
+            if !isa.is_available() {
+                eprintln!("this CPU (or valgrind's) cannot run the {isa} kernel");
+                return ExitCode::FAILURE;
+            }
+            slices(&any, &soa, &mut fx, &mut fy, &mut al, Some(isa));
+        }
         _ => {
             eprintln!("unknown impl {what}");
             return ExitCode::FAILURE;
@@ -148,7 +154,8 @@ fn main() -> ExitCode {
     ExitCode::SUCCESS
 }
 
-/// The slice API with the outputs the floor writes plus the mode codes.
+/// The slice API with the outputs the floor writes plus the mode codes, with the
+/// kernel `isa` (`None`: the one `evaluate_slices` detects).
 #[inline(never)]
 fn slices<M: TractionModel + 'static>(
     m: &M,
@@ -156,6 +163,7 @@ fn slices<M: TractionModel + 'static>(
     fx: &mut [f64],
     fy: &mut [f64],
     al: &mut [f64],
+    isa: Option<Isa>,
 ) {
     let inputs = Inputs {
         sx: Column::Slice(&soa.sx),
@@ -167,29 +175,10 @@ fn slices<M: TractionModel + 'static>(
     let mut out = Outputs::new(fx, fy);
     out.adhesion_limit = Some(al);
     out.mode = Some(&mut mode);
-    let _ = black_box(m.evaluate_slices(&inputs, &mut out, OnInvalid::Fill));
-    black_box(&mode);
-}
-
-/// The SIMD slice API, same outputs as [`slices`].
-#[inline(never)]
-fn simd<M: TractionModel + 'static>(
-    m: &M,
-    soa: &Soa,
-    fx: &mut [f64],
-    fy: &mut [f64],
-    al: &mut [f64],
-) {
-    let inputs = Inputs {
-        sx: Column::Slice(&soa.sx),
-        alpha: Column::Slice(&soa.alpha),
-        fz: Column::Slice(&soa.fz),
-        v: Column::Slice(&soa.v),
+    let r = match isa {
+        None => m.evaluate_slices(&inputs, &mut out, OnInvalid::Fill),
+        Some(isa) => m.evaluate_slices_with(&inputs, &mut out, OnInvalid::Fill, isa),
     };
-    let mut mode = vec![0u8; fx.len()];
-    let mut out = Outputs::new(fx, fy);
-    out.adhesion_limit = Some(al);
-    out.mode = Some(&mut mode);
-    let _ = black_box(m.evaluate_slices_simd(&inputs, &mut out, OnInvalid::Fill));
+    let _ = black_box(r);
     black_box(&mode);
 }

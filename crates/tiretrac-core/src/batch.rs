@@ -44,8 +44,9 @@
 //! per-point loop indexes only arrays of one known length: no per-point branch on the
 //! column kind and no bounds checks in the loop. One block driver serves every path:
 //! the scalar block kernel here (the slip angles' trigonometry for the whole block,
-//! then each point's kernel) and the four-lane kernels of the SIMD path
-//! (`simd`, feature `simd`). A model implements none of this: the slice API is
+//! then each point's kernel) and the data-parallel kernels of the `simd` module
+//! (feature `simd`, on by default), compiled for several instruction sets of which
+//! the CPU's widest runs ([`Isa`]). A model implements none of this: the slice API is
 //! provided for every [`TractionModel`].
 
 use core::any::Any;
@@ -323,14 +324,33 @@ pub enum OnInvalid {
     Fill,
 }
 
+/// An invalid point of a batch: its index and its error (the error
+/// [`TractionModel::evaluate`] gives for it). The shape of [`BatchError::Point`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InvalidPoint {
+    /// Index of the point in the batch.
+    pub index: usize,
+    /// Why the point is invalid.
+    pub error: Error,
+}
+
+impl From<InvalidPoint> for BatchError {
+    fn from(p: InvalidPoint) -> Self {
+        BatchError::Point {
+            index: p.index,
+            error: p.error,
+        }
+    }
+}
+
 /// Outcome of a batch that ran to its end.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BatchSummary {
     /// Number of invalid points (filled under [`OnInvalid::Fill`]; always 0 under
     /// [`OnInvalid::Stop`]).
     pub invalid: usize,
-    /// The first invalid point's index and error.
-    pub first_invalid: Option<(usize, Error)>,
+    /// The first invalid point.
+    pub first_invalid: Option<InvalidPoint>,
 }
 
 impl BatchSummary {
@@ -339,7 +359,10 @@ impl BatchSummary {
     pub fn offset(self, start: usize) -> Self {
         Self {
             invalid: self.invalid,
-            first_invalid: self.first_invalid.map(|(i, e)| (i + start, e)),
+            first_invalid: self.first_invalid.map(|p| InvalidPoint {
+                index: p.index + start,
+                error: p.error,
+            }),
         }
     }
 
@@ -532,21 +555,29 @@ impl StagedOut {
     }
 }
 
+/// A block kernel of the [`drive`]r: fills the results of the first `m` staged points
+/// (and records the failing ones with [`StagedOut::fail`]).
+///
+/// A trait with an always-inlined method rather than a closure: the data-parallel
+/// kernels run inside a function compiled for a wider instruction set (see
+/// `simd`), and only code inlined into it is compiled for that set; a closure's body
+/// is a function of its own that the compiler may keep out of line.
+pub(crate) trait Block {
+    /// The results of the first `m` points of `staged` into `results`.
+    fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut);
+}
+
 /// The one block driver of every batch path (scalar slices, SIMD): checks the lengths,
 /// stages each block of [`BLOCK`] inputs, lets `kernel` fill the block's results (and
 /// record its failing points with [`StagedOut::fail`]), applies the [`OnInvalid`]
 /// policy and copies the results to the outputs.
 #[inline(always)]
-pub(crate) fn drive<K>(
+pub(crate) fn drive<K: Block>(
     inputs: &Inputs<'_>,
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
     mut kernel: K,
-) -> Result<BatchSummary, BatchError>
-where
-    // The staged inputs, the number of points of the block, the block's results.
-    K: FnMut(&Staged, usize, &mut StagedOut),
-{
+) -> Result<BatchSummary, BatchError> {
     let n = check_lengths(inputs, out)?;
     let mut summary = BatchSummary::default();
     let mut staged = Staged::new();
@@ -557,7 +588,7 @@ where
         staged.load(inputs, start, m);
         results.failed = 0;
         results.first_failed = None;
-        kernel(&staged, m, &mut results);
+        kernel.block(&staged, m, &mut results);
         if let Some((j, error)) = results.first_failed {
             match on_invalid {
                 OnInvalid::Stop => {
@@ -569,7 +600,10 @@ where
                 }
                 OnInvalid::Fill => {
                     summary.invalid += results.failed;
-                    summary.first_invalid.get_or_insert((start + j, error));
+                    summary.first_invalid.get_or_insert(InvalidPoint {
+                        index: start + j,
+                        error,
+                    });
                 }
             }
         }
@@ -642,16 +676,130 @@ pub(crate) fn scalar_block<M: TractionModel + ?Sized>(
 
 /// The scalar slice API of `model`: [`drive`] with [`scalar_block`].
 #[inline]
-fn evaluate_slices_scalar<M: TractionModel + ?Sized>(
+pub(crate) fn evaluate_slices_scalar<M: TractionModel + ?Sized>(
     model: &M,
     inputs: &Inputs<'_>,
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
 ) -> Result<BatchSummary, BatchError> {
-    let (mut sin, mut cos) = ([0.0; BLOCK], [0.0; BLOCK]);
-    drive(inputs, out, on_invalid, |staged, m, results| {
-        scalar_block(model, staged, m, results, &mut sin, &mut cos);
-    })
+    /// [`scalar_block`] with its trigonometry buffers.
+    struct Scalar<'m, M: ?Sized> {
+        model: &'m M,
+        sin: [f64; BLOCK],
+        cos: [f64; BLOCK],
+    }
+    impl<M: TractionModel + ?Sized> Block for Scalar<'_, M> {
+        #[inline(always)]
+        fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut) {
+            scalar_block(self.model, staged, m, results, &mut self.sin, &mut self.cos);
+        }
+    }
+    let kernel = Scalar {
+        model,
+        sin: [0.0; BLOCK],
+        cos: [0.0; BLOCK],
+    };
+    drive(inputs, out, on_invalid, kernel)
+}
+
+/// Which batch kernel evaluates a slice call, and for which instruction set.
+///
+/// [`EvaluateSlices::evaluate_slices`] runs [`Isa::detected`], the widest one this CPU
+/// runs; [`EvaluateSlices::evaluate_slices_with`] runs a chosen one (tests and
+/// benchmarks run every one [`Isa::available`] lists). Every kernel gives the same
+/// values, bit for bit, as [`TractionModel::evaluate`], and the same errors.
+///
+/// The data-parallel kernels need the cargo feature `simd` (on by default). With `std`
+/// on x86-64 each is compiled for [`Avx2`](Isa::Avx2) and [`Avx512`](Isa::Avx512) next
+/// to the target's baseline, and the CPU's features are detected at run time (the
+/// standard library caches the detection); without `std` only the features the target
+/// enables at compile time (`-C target-feature`, `-C target-cpu`) count.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
+pub enum Isa {
+    /// The scalar block kernel: one point at a time (the slip angles' trigonometry of a
+    /// block vectorised by the compiler), compiled for the target's static features.
+    /// Always available.
+    Scalar,
+    /// The data-parallel kernel compiled for the target's static features (SSE2 on
+    /// baseline x86-64). Feature `simd`.
+    Simd,
+    /// The data-parallel kernel compiled for x86-64-v3: AVX2, FMA, BMI1/2, LZCNT, MOVBE
+    /// (no fused multiply-add is formed: the results are those of the other kernels).
+    /// Feature `simd`, x86-64, an AVX2 CPU.
+    Avx2,
+    /// The data-parallel kernel compiled for x86-64-v4: AVX-512 F, VL, BW, DQ, CD on top
+    /// of [`Avx2`](Isa::Avx2). Feature `simd`, x86-64, an AVX-512 CPU.
+    Avx512,
+}
+
+impl Isa {
+    /// Every kernel, from the narrowest to the widest.
+    pub const ALL: [Isa; 4] = [Isa::Scalar, Isa::Simd, Isa::Avx2, Isa::Avx512];
+
+    /// Name: `"scalar"`, `"simd"`, `"avx2"`, `"avx512"`.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Isa::Scalar => "scalar",
+            Isa::Simd => "simd",
+            Isa::Avx2 => "avx2",
+            Isa::Avx512 => "avx512",
+        }
+    }
+
+    /// The kernel of [`name`](Self::name) `name`.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Isa> {
+        Isa::ALL.into_iter().find(|i| i.name() == name)
+    }
+
+    /// Whether this build and this CPU can run the kernel.
+    #[must_use]
+    pub fn is_available(self) -> bool {
+        match self {
+            Isa::Scalar => true,
+            #[cfg(feature = "simd")]
+            Isa::Simd => true,
+            #[cfg(feature = "simd")]
+            Isa::Avx2 => crate::simd::has_avx2(),
+            #[cfg(feature = "simd")]
+            Isa::Avx512 => crate::simd::has_avx512(),
+            #[cfg(not(feature = "simd"))]
+            _ => false,
+        }
+    }
+
+    /// The widest available kernel: what [`EvaluateSlices::evaluate_slices`] runs.
+    #[must_use]
+    pub fn detected() -> Isa {
+        Isa::ALL
+            .into_iter()
+            .rev()
+            .find(|i| i.is_available())
+            .unwrap_or(Isa::Scalar)
+    }
+
+    /// The available kernels, from the narrowest to the widest.
+    pub fn available() -> impl Iterator<Item = Isa> {
+        Isa::ALL.into_iter().filter(|i| i.is_available())
+    }
+
+    /// This kernel if it is available, else the widest available one narrower than it.
+    #[must_use]
+    pub fn or_narrower(self) -> Isa {
+        Isa::ALL
+            .into_iter()
+            .rev()
+            .find(|&i| i <= self && i.is_available())
+            .unwrap_or(Isa::Scalar)
+    }
+}
+
+impl core::fmt::Display for Isa {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 /// The slice API, provided for every [`TractionModel`]: many operating points in,
@@ -660,21 +808,13 @@ fn evaluate_slices_scalar<M: TractionModel + ?Sized>(
 pub trait EvaluateSlices {
     /// Evaluate a batch of structure-of-arrays inputs into caller-provided output
     /// slices; every point is evaluated as by [`TractionModel::evaluate`]
-    /// (bit-identical results).
+    /// (bit-identical results), with the widest kernel this CPU runs
+    /// ([`Isa::detected`]).
     ///
     /// # Errors
     /// [`BatchError::LengthMismatch`] when a slice's length differs from `out.fx`'s
     /// (nothing is written); under [`OnInvalid::Stop`] the first invalid point as
     /// [`BatchError::Point`] (points before it are written).
-    fn evaluate_slices(
-        &self,
-        inputs: &Inputs<'_>,
-        out: &mut Outputs<'_>,
-        on_invalid: OnInvalid,
-    ) -> Result<BatchSummary, BatchError>;
-}
-
-impl<M: TractionModel + 'static> EvaluateSlices for M {
     #[inline]
     fn evaluate_slices(
         &self,
@@ -682,12 +822,46 @@ impl<M: TractionModel + 'static> EvaluateSlices for M {
         out: &mut Outputs<'_>,
         on_invalid: OnInvalid,
     ) -> Result<BatchSummary, BatchError> {
+        self.evaluate_slices_with(inputs, out, on_invalid, Isa::detected())
+    }
+
+    /// As [`evaluate_slices`](Self::evaluate_slices) with the kernel `isa`, or the
+    /// widest available one narrower than it if this CPU or build cannot run it
+    /// ([`Isa::or_narrower`]). Same values, bit for bit, and same errors whatever the
+    /// kernel.
+    ///
+    /// # Errors
+    /// As [`evaluate_slices`](Self::evaluate_slices).
+    fn evaluate_slices_with(
+        &self,
+        inputs: &Inputs<'_>,
+        out: &mut Outputs<'_>,
+        on_invalid: OnInvalid,
+        isa: Isa,
+    ) -> Result<BatchSummary, BatchError>;
+}
+
+impl<M: TractionModel + 'static> EvaluateSlices for M {
+    #[inline]
+    fn evaluate_slices_with(
+        &self,
+        inputs: &Inputs<'_>,
+        out: &mut Outputs<'_>,
+        on_invalid: OnInvalid,
+        isa: Isa,
+    ) -> Result<BatchSummary, BatchError> {
         // A run-time choice of model dispatches once per batch, then runs the
         // concrete model's monomorphised loop.
         if let Some(any) = (self as &dyn Any).downcast_ref::<AnyModel>() {
-            return dispatch!(any, m => evaluate_slices_scalar(m, inputs, out, on_invalid));
+            return dispatch!(any, m => m.evaluate_slices_with(inputs, out, on_invalid, isa));
         }
-        evaluate_slices_scalar(self, inputs, out, on_invalid)
+        match isa.or_narrower() {
+            #[cfg(feature = "simd")]
+            isa @ (Isa::Simd | Isa::Avx2 | Isa::Avx512) => {
+                crate::simd::evaluate_slices_simd(self, inputs, out, on_invalid, isa)
+            }
+            _ => evaluate_slices_scalar(self, inputs, out, on_invalid),
+        }
     }
 }
 
@@ -797,59 +971,92 @@ mod tests {
         })
     }
 
+    /// Every output and the summary of `m` on `inp` (`n` points) with the kernel `isa`
+    /// against `evaluate` point by point, under both policies and in chunks.
+    fn check_against_evaluate<M: TractionModel + 'static>(
+        m: &M,
+        isa: Isa,
+        inp: &Inputs<'_>,
+        n: usize,
+    ) -> Result<(), TestCaseError> {
+        let mut b = Bufs::new(n);
+        let summary = m
+            .evaluate_slices_with(inp, &mut b.outputs(), OnInvalid::Fill, isa)
+            .unwrap();
+        let mut invalid = 0;
+        let mut first = None;
+        for i in 0..n {
+            let op = inp.point(i).unwrap();
+            match m.evaluate(&op) {
+                Ok(t) => b.assert_eq_at(i, &t),
+                Err(error) => {
+                    b.assert_invalid_at(i);
+                    invalid += 1;
+                    first.get_or_insert(InvalidPoint { index: i, error });
+                }
+            }
+        }
+        prop_assert_eq!(
+            summary,
+            BatchSummary {
+                invalid,
+                first_invalid: first
+            },
+            "{}",
+            isa
+        );
+
+        // Stop: same as Fill up to the first invalid point, nothing written after.
+        let mut c = Bufs::new(n);
+        let r = m.evaluate_slices_with(inp, &mut c.outputs(), OnInvalid::Stop, isa);
+        match first {
+            None => prop_assert_eq!(r, Ok(BatchSummary::default())),
+            Some(p) => {
+                let i0 = p.index;
+                prop_assert_eq!(r, Err(BatchError::from(p)), "{}", isa);
+                for (x, y) in c.fx[..i0].iter().zip(&b.fx[..i0]) {
+                    prop_assert_eq!(x.to_bits(), y.to_bits());
+                }
+                prop_assert!(c.fx[i0..].iter().all(|&x| x == 7.0));
+                prop_assert!(c.mode[i0..].iter().all(|&x| x == 7));
+            }
+        }
+
+        // Chunked evaluation gives the same outputs and the same merged summary.
+        let mut d = Bufs::new(n);
+        let mut merged = BatchSummary::default();
+        for (start, mut chunk) in d.outputs().chunks(37) {
+            let sub = inp.range(start..start + chunk.len()).unwrap();
+            let s = m
+                .evaluate_slices_with(&sub, &mut chunk, OnInvalid::Fill, isa)
+                .unwrap();
+            merged = merged.merge(s.offset(start));
+        }
+        prop_assert_eq!(merged, summary);
+        for (x, y) in d.fx.iter().zip(&b.fx) {
+            prop_assert_eq!(x.to_bits(), y.to_bits());
+        }
+        prop_assert_eq!(&d.mode, &b.mode);
+        Ok(())
+    }
+
     proptest! {
         #[test]
         fn slices_equal_pointwise_traction((n, sx, al, fz, v) in batch()) {
-            let m = model();
             let inp = Inputs {
                 sx: as_column(&sx, n),
                 alpha: as_column(&al, n),
                 fz: as_column(&fz, n),
                 v: as_column(&v, n),
             };
-            let mut b = Bufs::new(n);
-            let summary = m.evaluate_slices(&inp, &mut b.outputs(), OnInvalid::Fill).unwrap();
-            let mut invalid = 0;
-            let mut first = None;
-            for i in 0..n {
-                let op = inp.point(i).unwrap();
-                match m.evaluate(&op) {
-                    Ok(t) => b.assert_eq_at(i, &t),
-                    Err(e) => {
-                        b.assert_invalid_at(i);
-                        invalid += 1;
-                        first.get_or_insert((i, e));
-                    }
+            let tire = TireParams::fr70_14();
+            for isa in Isa::available() {
+                check_against_evaluate(&model(), isa, &inp, n)?;
+                for name in crate::MODEL_NAMES {
+                    let m = crate::AnyModel::from_name(name, tire).unwrap();
+                    check_against_evaluate(&m, isa, &inp, n)?;
                 }
             }
-            prop_assert_eq!(summary, BatchSummary { invalid, first_invalid: first });
-
-            // Stop: same as Fill up to the first invalid point, nothing written after.
-            let mut c = Bufs::new(n);
-            let r = m.evaluate_slices(&inp, &mut c.outputs(), OnInvalid::Stop);
-            match first {
-                None => prop_assert_eq!(r, Ok(BatchSummary::default())),
-                Some((i0, e0)) => {
-                    prop_assert_eq!(r, Err(BatchError::Point { index: i0, error: e0 }));
-                    prop_assert_eq!(&c.fx[..i0], &b.fx[..i0]);
-                    prop_assert!(c.fx[i0..].iter().all(|&x| x == 7.0));
-                    prop_assert!(c.mode[i0..].iter().all(|&x| x == 7));
-                }
-            }
-
-            // Chunked evaluation gives the same outputs and the same merged summary.
-            let mut d = Bufs::new(n);
-            let mut merged = BatchSummary::default();
-            for (start, mut chunk) in d.outputs().chunks(37) {
-                let sub = inp.range(start..start + chunk.len()).unwrap();
-                let s = m.evaluate_slices(&sub, &mut chunk, OnInvalid::Fill).unwrap();
-                merged = merged.merge(s.offset(start));
-            }
-            prop_assert_eq!(merged, summary);
-            for (x, y) in d.fx.iter().zip(&b.fx) {
-                prop_assert_eq!(x.to_bits(), y.to_bits());
-            }
-            prop_assert_eq!(&d.mode, &b.mode);
         }
     }
 
@@ -878,15 +1085,10 @@ mod tests {
             let (sx, al, fz, v) = (col(|p| p.0), col(|p| p.1), col(|p| p.2), col(|p| p.3));
             let inp = inputs(&sx, &al, &fz, &v);
             let tire = TireParams::fr70_14();
-            for name in crate::MODEL_NAMES {
-                let m = crate::AnyModel::from_name(name, tire).unwrap();
-                let mut b = Bufs::new(n);
-                m.evaluate_slices(&inp, &mut b.outputs(), OnInvalid::Fill).unwrap();
-                for i in 0..n {
-                    match m.evaluate(&inp.point(i).unwrap()) {
-                        Ok(t) => b.assert_eq_at(i, &t),
-                        Err(_) => b.assert_invalid_at(i),
-                    }
+            for isa in Isa::available() {
+                for name in crate::MODEL_NAMES {
+                    let m = crate::AnyModel::from_name(name, tire).unwrap();
+                    check_against_evaluate(&m, isa, &inp, n)?;
                 }
             }
         }
@@ -960,10 +1162,10 @@ mod tests {
             .evaluate_slices(&inp, &mut b.outputs(), OnInvalid::Fill)
             .unwrap();
         assert_eq!(s.invalid, 2);
-        let (i, e) = s.first_invalid.unwrap();
-        assert_eq!(i, 1);
+        let first = s.first_invalid.unwrap();
+        assert_eq!(first.index, 1);
         assert!(matches!(
-            e,
+            first.error,
             Error::OutOfDomain {
                 model: "hsri_nbs_1",
                 ..
@@ -977,6 +1179,41 @@ mod tests {
         assert_eq!(r.map_err(|e| e.index()), Err(Some(1)));
         assert_eq!(c.fx[0], b.fx[0]);
         assert_eq!(&c.fx[1..], &[7.0; 4]);
+    }
+
+    #[test]
+    fn kernel_choice() {
+        assert!(Isa::Scalar.is_available());
+        assert!(Isa::detected().is_available());
+        assert_eq!(Isa::available().last(), Some(Isa::detected()));
+        for isa in Isa::ALL {
+            assert_eq!(Isa::from_name(isa.name()), Some(isa));
+            assert!(isa.or_narrower() <= isa && isa.or_narrower().is_available());
+        }
+        assert_eq!(Isa::from_name("sse9"), None);
+        assert_eq!(Isa::Simd.is_available(), cfg!(feature = "simd"));
+        #[cfg(all(feature = "simd", target_arch = "x86_64"))]
+        {
+            let avx2 = ["avx2", "fma", "bmi1", "bmi2", "lzcnt", "popcnt"];
+            let has = |f: &str| match f {
+                "avx2" => std::is_x86_feature_detected!("avx2"),
+                "fma" => std::is_x86_feature_detected!("fma"),
+                "bmi1" => std::is_x86_feature_detected!("bmi1"),
+                "bmi2" => std::is_x86_feature_detected!("bmi2"),
+                "lzcnt" => std::is_x86_feature_detected!("lzcnt"),
+                "popcnt" => std::is_x86_feature_detected!("popcnt"),
+                "avx512f" => std::is_x86_feature_detected!("avx512f"),
+                "avx512vl" => std::is_x86_feature_detected!("avx512vl"),
+                "avx512bw" => std::is_x86_feature_detected!("avx512bw"),
+                "avx512dq" => std::is_x86_feature_detected!("avx512dq"),
+                "avx512cd" => std::is_x86_feature_detected!("avx512cd"),
+                _ => false,
+            };
+            let v3 = avx2.iter().all(|f| has(f));
+            let v4 = ["avx512f", "avx512vl", "avx512bw", "avx512dq", "avx512cd"];
+            assert_eq!(Isa::Avx2.is_available(), v3);
+            assert_eq!(Isa::Avx512.is_available(), v3 && v4.iter().all(|f| has(f)));
+        }
     }
 
     #[test]

@@ -50,7 +50,7 @@ pub mod traction;
 pub mod transient;
 pub mod wheel;
 
-pub use batch::EvaluateSlices;
+pub use batch::{EvaluateSlices, Isa};
 pub use conventions::Convention;
 pub use engine::{ContactPatchModel, PressureDistribution};
 pub use error::{BatchError, DomainError, Error};
@@ -65,8 +65,6 @@ pub use patch::{PatchPoint, Region};
 pub use pressure::{AdhesionLimit, Pressure};
 pub use saturation::{evaluate_saturating, Clamped};
 pub use scalar::Scalar;
-#[cfg(feature = "simd")]
-pub use simd::EvaluateSimd;
 pub use slip::Slip;
 pub use traction::{Traction, TractionMode};
 pub use transient::{LowSpeed, Relaxation, RelaxationLengths, TransientSlip, Wheel, WheelStep};

@@ -1,42 +1,45 @@
-//! Data-parallel (SIMD) batch evaluation, four points at a time (feature `simd`).
+//! Data-parallel (SIMD) batch kernels behind the slice API (feature `simd`), and the
+//! run-time choice of instruction set ([`Isa`]).
 //!
-//! Built on [`wide`]'s `f64x4` (safe, `no_std`; two SSE2 registers on baseline x86-64,
-//! one AVX register when compiled with `-C target-cpu=native` or `x86-64-v3`).
+//! [`EvaluateSlices::evaluate_slices`](crate::EvaluateSlices::evaluate_slices) runs the
+//! kernel of [`Isa::detected`]: with `std` on x86-64 the whole batch loop is compiled
+//! three times, for the target's baseline ([`Isa::Simd`]), for AVX2/FMA
+//! ([`Isa::Avx2`]) and for AVX-512 ([`Isa::Avx512`]), inside functions with those
+//! target features (pulp's tokens, safe code), and the CPU's features pick one per call;
+//! without `std` the target's static features do.
 //!
-//! Two layers:
+//! The kernels, built on [`wide`]'s `f64x4`:
 //! - [`SlipX4`]: the [`Slip`] state of four points, including the trigonometry
 //!   (`sin`/`cos` of the slip angle, [`sin_cos_half_pi`]: `wide`'s `sin_cos` algorithm
 //!   specialised to `|alpha| <= 90 deg`; `tan = sin/cos`)
-//!   and the two unit vectors. Every model reuses it through
-//!   [`TractionModel::evaluate_unchecked`]: the generic path
-//!   [`evaluate_slices_generic_simd`] computes the slip state of four points at once,
-//!   then evaluates each point's regions with the model's scalar kernel.
+//!   and the two unit vectors. Any model reuses it through
+//!   [`TractionModel::evaluate_unchecked`]: the generic path (a model type without a
+//!   kernel of its own) computes the slip state of four points at once, then evaluates
+//!   each point's regions with the model's scalar kernel.
 //! - A full `f64x4` kernel for HSRI-NBS-I (its closed form is short enough to vectorise
 //!   whole: domain check, friction, adhesion limit, both regions and the mode).
 //!
-//! [`EvaluateSimd::evaluate_slices_simd`] is the entry point, provided for every model,
-//! with the same inputs, outputs, [`OnInvalid`] policy and errors as
-//! [`EvaluateSlices::evaluate_slices`]; it runs the one block driver of the slice API
-//! with a four-lane block kernel.
-//!
 //! # Accuracy
 //! Every operation is the scalar path's, in the same order (IEEE division and square
-//! root, no fused multiply-add), and the trigonometry is the scalar
+//! root, no fused multiply-add, also in the AVX2/FMA build: the compiler forms none),
+//! and the trigonometry is the scalar
 //! [`slip::sin_cos_half_pi`](crate::slip::sin_cos_half_pi) lane by lane, so the
-//! results are bit-identical to [`TractionModel::evaluate`] (tested). The documented
-//! bounds [`FORCE_TOLERANCE`] and [`LIMIT_TOLERANCE`] are kept as the guarantee (a
-//! later kernel may reorder operations); today the difference is zero.
+//! results are bit-identical to [`TractionModel::evaluate`] (tested for every kernel
+//! the CPU runs). The documented bounds [`FORCE_TOLERANCE`] and [`LIMIT_TOLERANCE`] are
+//! kept as the guarantee (a later kernel may reorder operations); today the difference
+//! is zero.
 
 use wide::f64x4;
 
 use core::any::{Any, TypeId};
 
 use crate::batch::{
-    drive, BatchSummary, EvaluateSlices, Inputs, OnInvalid, Outputs, Staged, StagedOut, BLOCK,
+    drive, evaluate_slices_scalar, BatchSummary, Block, Inputs, Isa, OnInvalid, Outputs, Staged,
+    StagedOut, BLOCK,
 };
 use crate::error::BatchError;
 use crate::model::{overflow, TractionModel};
-use crate::models::{dispatch, AnyModel, Goodyear, HsriNbs1, HsriNbs2, HsriNbs3, Sakai};
+use crate::models::{Goodyear, HsriNbs1, HsriNbs2, HsriNbs3, Sakai};
 use crate::operating::OperatingPoint;
 use crate::params::TireParams;
 use crate::slip::{Slip, DP1, DP2, DP3, P_COS, P_SIN, SAFE_MAX, SAFE_MIN};
@@ -55,82 +58,142 @@ pub const FORCE_TOLERANCE: f64 = 1e-13;
 /// Documented agreement of the adhesion and transition limit fractions (`0..=1`).
 pub const LIMIT_TOLERANCE: f64 = 1e-13;
 
-/// The SIMD slice API, provided for every [`TractionModel`]: the same inputs, outputs,
-/// [`OnInvalid`] policy and errors as
-/// [`EvaluateSlices::evaluate_slices`],
-/// four points at a time.
+/// Whether the CPU runs [`Isa::Avx2`] (run-time detection with `std` on x86-64; the
+/// target's static features otherwise).
+#[inline]
+#[must_use]
+pub(crate) fn has_avx2() -> bool {
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    {
+        pulp::x86::V3::is_available()
+    }
+    #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+    {
+        cfg!(all(
+            target_feature = "avx2",
+            target_feature = "fma",
+            target_feature = "bmi1",
+            target_feature = "bmi2",
+            target_feature = "lzcnt",
+            target_feature = "popcnt"
+        ))
+    }
+}
+
+/// Whether the CPU runs [`Isa::Avx512`] (as [`has_avx2`]).
+#[inline]
+#[must_use]
+pub(crate) fn has_avx512() -> bool {
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    {
+        pulp::x86::V4::is_available()
+    }
+    #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+    {
+        has_avx2()
+            && cfg!(all(
+                target_feature = "avx512f",
+                target_feature = "avx512vl",
+                target_feature = "avx512bw",
+                target_feature = "avx512dq",
+                target_feature = "avx512cd"
+            ))
+    }
+}
+
+/// The data-parallel slice API of `model` with the kernel `isa` (one of the SIMD ones,
+/// available: see [`Isa::or_narrower`]): with `std` on x86-64 the whole batch loop runs
+/// inside a function compiled for `isa`'s instruction set (pulp's token
+/// `vectorize`), so that every inlined operation of the kernel uses it; elsewhere the
+/// loop as compiled for the target.
+#[inline]
+pub(crate) fn evaluate_slices_simd<M: TractionModel + 'static>(
+    model: &M,
+    inputs: &Inputs<'_>,
+    out: &mut Outputs<'_>,
+    on_invalid: OnInvalid,
+    isa: Isa,
+) -> Result<BatchSummary, BatchError> {
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
+    match isa {
+        Isa::Avx512 => {
+            if let Some(token) = pulp::x86::V4::try_new() {
+                return token.vectorize(|| lanes(model, inputs, out, on_invalid));
+            }
+        }
+        Isa::Avx2 => {
+            if let Some(token) = pulp::x86::V3::try_new() {
+                return token.vectorize(|| lanes(model, inputs, out, on_invalid));
+            }
+        }
+        _ => {}
+    }
+    #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
+    let _ = isa;
+    lanes(model, inputs, out, on_invalid)
+}
+
+/// The batch loop of the data-parallel path, for the instruction set of the caller
+/// (always inlined): one driver, the block kernel chosen by the model's type.
 ///
-/// One driver, three block kernels: HSRI-NBS-I's closed form on four lanes
-/// (`hsri_nbs_1_x4`); the scalar slice kernel for HSRI-NBS-II/III, Goodyear and Sakai
-/// (for them the generic path measured slower, see below); for any other model the
-/// generic kernel: the slip state of four points at once ([`SlipX4`]), then each
-/// lane's [`evaluate_unchecked`](TractionModel::evaluate_unchecked).
+/// HSRI-NBS-I: its closed form on four lanes (`hsri_nbs_1_x4`); HSRI-NBS-II/III,
+/// Goodyear and Sakai: the scalar block kernel (for them the generic four-lane path
+/// measured slower, see below); any other model: the generic kernel, the slip state of
+/// four points at once ([`SlipX4`]), then each lane's
+/// [`evaluate_unchecked`](TractionModel::evaluate_unchecked).
 ///
 /// For HSRI-NBS-II/III on baseline x86-64 the generic path measured 530 and 621
 /// instructions per point against 447 and 538 for the scalar blocks
 /// (`benches/callgrind.sh`, mixed grid): unpacking the four lanes' slip states costs
 /// more than the vector trigonometry saves.
-pub trait EvaluateSimd {
-    /// As [`EvaluateSlices::evaluate_slices`],
-    /// four points at a time; results agree with it to [`FORCE_TOLERANCE`] (see the
-    /// [module documentation](self)).
-    ///
-    /// # Errors
-    /// As [`EvaluateSlices::evaluate_slices`].
-    fn evaluate_slices_simd(
-        &self,
-        inputs: &Inputs<'_>,
-        out: &mut Outputs<'_>,
-        on_invalid: OnInvalid,
-    ) -> Result<BatchSummary, BatchError>;
-}
-
-impl<M: TractionModel + 'static> EvaluateSimd for M {
-    #[inline]
-    fn evaluate_slices_simd(
-        &self,
-        inputs: &Inputs<'_>,
-        out: &mut Outputs<'_>,
-        on_invalid: OnInvalid,
-    ) -> Result<BatchSummary, BatchError> {
-        let any = self as &dyn Any;
-        if let Some(m) = any.downcast_ref::<AnyModel>() {
-            return dispatch!(m, m => m.evaluate_slices_simd(inputs, out, on_invalid));
-        }
-        if let Some(m) = any.downcast_ref::<HsriNbs1>() {
-            return drive(inputs, out, on_invalid, |staged, m_len, results| {
-                simd_block(m, staged, m_len, results, hsri_nbs_1_x4);
-            });
-        }
-        let scalar = [
-            TypeId::of::<HsriNbs2>(),
-            TypeId::of::<HsriNbs3>(),
-            TypeId::of::<Goodyear>(),
-            TypeId::of::<Sakai>(),
-        ];
-        if scalar.contains(&TypeId::of::<M>()) {
-            return self.evaluate_slices(inputs, out, on_invalid);
-        }
-        evaluate_slices_generic_simd(self, inputs, out, on_invalid)
-    }
-}
-
-/// The generic SIMD path for any model: the slip state ([`SlipX4`], including the
-/// trigonometry) four points at a time, then each lane's
-/// [`evaluate_unchecked`](TractionModel::evaluate_unchecked). What
-/// [`EvaluateSimd::evaluate_slices_simd`] runs for a model without a kernel of its own.
-///
-/// # Errors
-/// As [`EvaluateSlices::evaluate_slices`].
-pub fn evaluate_slices_generic_simd<M: TractionModel + ?Sized>(
+#[inline(always)]
+fn lanes<M: TractionModel + 'static>(
     model: &M,
     inputs: &Inputs<'_>,
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
 ) -> Result<BatchSummary, BatchError> {
-    drive(inputs, out, on_invalid, |staged, m, results| {
-        simd_block(model, staged, m, results, generic_kernel::<M>);
-    })
+    let any = model as &dyn Any;
+    if let Some(m) = any.downcast_ref::<HsriNbs1>() {
+        return drive(inputs, out, on_invalid, Four(m, hsri_nbs_1_x4));
+    }
+    let scalar = [
+        TypeId::of::<HsriNbs2>(),
+        TypeId::of::<HsriNbs3>(),
+        TypeId::of::<Goodyear>(),
+        TypeId::of::<Sakai>(),
+    ];
+    if scalar.contains(&TypeId::of::<M>()) {
+        return evaluate_slices_scalar(model, inputs, out, on_invalid);
+    }
+    evaluate_slices_generic_simd(model, inputs, out, on_invalid)
+}
+
+/// The generic SIMD path for any model: the slip state ([`SlipX4`], including the
+/// trigonometry) four points at a time, then each lane's
+/// [`evaluate_unchecked`](TractionModel::evaluate_unchecked). What the data-parallel
+/// slice API runs for a model without a kernel of its own.
+pub(crate) fn evaluate_slices_generic_simd<M: TractionModel + ?Sized>(
+    model: &M,
+    inputs: &Inputs<'_>,
+    out: &mut Outputs<'_>,
+    on_invalid: OnInvalid,
+) -> Result<BatchSummary, BatchError> {
+    drive(inputs, out, on_invalid, Four(model, generic_kernel::<M>))
+}
+
+/// [`simd_block`] of `model` with a four-lane kernel.
+struct Four<'m, M: ?Sized, K>(&'m M, K);
+
+impl<M, K> Block for Four<'_, M, K>
+where
+    M: TractionModel + ?Sized,
+    K: Fn(&M, f64x4, f64x4, f64x4, f64x4) -> Lanes4,
+{
+    #[inline(always)]
+    fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut) {
+        simd_block(self.0, staged, m, results, &self.1);
+    }
 }
 
 /// `(sin x, cos x)` for `|x| <= pi/2`, four lanes.
@@ -519,8 +582,9 @@ fn hsri_nbs_1_lanes(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::batch::Column;
+    use crate::batch::{Column, EvaluateSlices, InvalidPoint};
     use crate::traction::Traction;
+    use crate::AnyModel;
     use core::f64::consts::FRAC_PI_2;
     use proptest::prelude::*;
 
@@ -569,9 +633,9 @@ mod tests {
         )
     }
 
-    /// SIMD vs scalar for `model`, on `pts`, checking the documented tolerances.
+    /// Every kernel vs the scalar one for `model`, on `pts`, checking the documented
+    /// tolerances.
     fn compare<M: TractionModel + 'static>(model: &M, pts: &[(f64, f64, f64, f64)]) {
-        let n = pts.len();
         let col = |f: fn(&(f64, f64, f64, f64)) -> f64| pts.iter().map(f).collect::<Vec<_>>();
         let (sx, al, fz, v) = (col(|p| p.0), col(|p| p.1), col(|p| p.2), col(|p| p.3));
         let inputs = Inputs {
@@ -580,13 +644,27 @@ mod tests {
             fz: Column::Slice(&fz),
             v: Column::Slice(&v),
         };
+        for isa in Isa::available() {
+            compare_with(model, pts, &inputs, isa);
+        }
+    }
+
+    /// The kernel `isa` against the scalar block kernel.
+    fn compare_with<M: TractionModel + 'static>(
+        model: &M,
+        pts: &[(f64, f64, f64, f64)],
+        inputs: &Inputs<'_>,
+        isa: Isa,
+    ) {
+        let n = pts.len();
+        let fz: Vec<f64> = pts.iter().map(|p| p.2).collect();
         let mut b1 = bufs(n);
         let simd = model
-            .evaluate_slices_simd(&inputs, &mut outputs(&mut b1), OnInvalid::Fill)
+            .evaluate_slices_with(inputs, &mut outputs(&mut b1), OnInvalid::Fill, isa)
             .unwrap();
         let mut b2 = bufs(n);
         let scalar = model
-            .evaluate_slices(&inputs, &mut outputs(&mut b2), OnInvalid::Fill)
+            .evaluate_slices_with(inputs, &mut outputs(&mut b2), OnInvalid::Fill, Isa::Scalar)
             .unwrap();
         let (fx, fy, mz, a, s, mode) = b1;
         let (fx2, fy2, mz2, a2, s2, mode2) = b2;
@@ -747,29 +825,25 @@ mod tests {
                 };
                 for policy in [OnInvalid::Stop, OnInvalid::Fill] {
                     let (mut fx, mut fy) = (vec![7.0; n], vec![7.0; n]);
-                    let mut run = |simd: bool| {
+                    for isa in Isa::available() {
                         let mut out = Outputs::new(&mut fx, &mut fy);
-                        if simd {
-                            m.evaluate_slices_simd(&inputs, &mut out, policy)
-                        } else {
-                            m.evaluate_slices(&inputs, &mut out, policy)
-                        }
-                    };
-                    let (slices, simd) = (run(false), run(true));
-                    match policy {
-                        OnInvalid::Stop => {
-                            assert_eq!(slices, Err(expected));
-                            assert_eq!(simd, Err(expected), "{bad} at {at}");
-                        }
-                        OnInvalid::Fill => {
-                            let summary = BatchSummary {
-                                invalid: 2,
-                                first_invalid: Some((at, scalar)),
-                            };
-                            assert_eq!(slices, Ok(summary));
-                            assert_eq!(simd, Ok(summary), "{bad} at {at}");
-                            assert!(fx[at].is_nan() && fx[n - 1].is_nan());
-                            assert!(fx[..at].iter().all(|x| x.is_finite()));
+                        let r = m.evaluate_slices_with(&inputs, &mut out, policy, isa);
+                        match policy {
+                            OnInvalid::Stop => {
+                                assert_eq!(r, Err(expected), "{isa}: {bad} at {at}");
+                            }
+                            OnInvalid::Fill => {
+                                let summary = BatchSummary {
+                                    invalid: 2,
+                                    first_invalid: Some(InvalidPoint {
+                                        index: at,
+                                        error: scalar,
+                                    }),
+                                };
+                                assert_eq!(r, Ok(summary), "{isa}: {bad} at {at}");
+                                assert!(fx[at].is_nan() && fx[n - 1].is_nan());
+                                assert!(fx[..at].iter().all(|x| x.is_finite()));
+                            }
                         }
                     }
                 }

@@ -145,10 +145,11 @@ impl<'a> ColumnData<'a> {
     }
 }
 
-/// One chunk through the core's slice API: [`EvaluateSlices::evaluate_slices`](tiretrac_core::EvaluateSlices::evaluate_slices), or with
-/// the cargo feature `simd` the data-parallel
-/// [`evaluate_slices_simd`](tiretrac_core::simd::EvaluateSimd::evaluate_slices_simd)
-/// (same inputs, outputs and errors; bit-identical results, see `tiretrac_core::simd`).
+/// One chunk through the core's slice API:
+/// [`EvaluateSlices::evaluate_slices`](tiretrac_core::EvaluateSlices::evaluate_slices),
+/// which runs the widest data-parallel kernel the CPU has (AVX-512, AVX2/FMA or SSE2,
+/// detected at run time; results bit-identical to `traction()`, see
+/// `tiretrac_core::batch::Isa`).
 #[inline]
 fn slices(
     model: &Kernel,
@@ -158,14 +159,8 @@ fn slices(
 ) -> Result<BatchSummary, BatchError> {
     use tiretrac_core::EvaluateSlices;
     match model {
-        #[cfg(feature = "simd")]
-        Kernel::Closed(m) => {
-            use tiretrac_core::simd::EvaluateSimd;
-            m.evaluate_slices_simd(inputs, out, on_invalid)
-        }
-        #[cfg(not(feature = "simd"))]
         Kernel::Closed(m) => m.evaluate_slices(inputs, out, on_invalid),
-        // The engine has no SIMD kernel: its scalar slice loop.
+        // The engine has no data-parallel kernel: the scalar block kernel.
         Kernel::ContactPatch(m) => m.evaluate_slices(inputs, out, on_invalid),
     }
 }
