@@ -88,7 +88,10 @@ pub fn tread_stiffness<T: Scalar>(tire: &impl TireValues<T>) -> (T, T) {
 #[must_use]
 pub fn safe_product(factors: &[f64]) -> f64 {
     let naive = factors.iter().fold(1.0, |p, &f| p * f);
-    if naive.is_finite() && naive != 0.0 {
+    // Finite and non-zero, tested as `naive * 0 == 0` (NaN for inf and NaN) and
+    // `naive != 0`: two floating-point comparisons, where `is_finite` compiles to
+    // integer tests of the bits.
+    if (naive * 0.0 == 0.0) & (naive != 0.0) {
         return naive;
     }
     // A zero factor (common: no lateral slip) gives exactly zero; only a product whose
