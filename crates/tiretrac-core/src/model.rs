@@ -2,7 +2,7 @@
 
 use crate::error::{BatchError, DomainError, Error};
 use crate::kernel::{Given, Kernel};
-use crate::operating::{in_domain, OperatingPoint};
+use crate::operating::{in_domain_with_contact, OperatingPoint};
 use crate::params::{TireParams, TireValues};
 use crate::patch::{PatchPoint, Region};
 use crate::pressure::AdhesionLimit;
@@ -98,10 +98,10 @@ pub trait TractionModel {
         let (sx, alpha, fz, v) = (op.sx, op.alpha, op.fz, op.v);
         // One test for the common case, inside the domain and on the ground; the rest
         // (the wheel off the ground, every domain error) out of line.
-        if !(in_domain(sx, alpha, fz, v) & (fz != 0.0)) {
+        if !in_domain_with_contact(sx, alpha, fz, v) {
             return outside_or_off_ground(op, self.name(), self.has_aligning_moment());
         }
-        // `Slip::new` without its test of the slip-angle range: `in_domain` has made
+        // `Slip::new` without its test of the slip-angle range: the domain test has made
         // `|alpha| < 90 deg`, where `sin_cos` is `sin_cos_half_pi`.
         let (sin_alpha, cos_alpha) = sin_cos_half_pi(alpha);
         let slip = Slip::from_trig(sx, sin_alpha, cos_alpha, self.tire());

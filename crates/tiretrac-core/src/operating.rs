@@ -104,6 +104,19 @@ pub fn in_domain(sx: f64, alpha: f64, fz: f64, v: f64) -> bool {
         & (0.0..=MAX_MAGNITUDE).contains(&v)
 }
 
+/// Whether `(sx, alpha, fz, v)` lies in the common domain with the wheel on the ground
+/// (`fz > 0`): [`in_domain`] and `fz != 0` in one test (`0 < fz` instead of
+/// `0 <= fz` and `fz != 0`), the common case of the checked evaluation.
+#[inline(always)]
+#[must_use]
+pub(crate) fn in_domain_with_contact(sx: f64, alpha: f64, fz: f64, v: f64) -> bool {
+    (-MAX_MAGNITUDE..=1.0).contains(&sx)
+        & (alpha.abs() < core::f64::consts::FRAC_PI_2)
+        & (0.0 < fz)
+        & (fz <= MAX_MAGNITUDE)
+        & (0.0..=MAX_MAGNITUDE).contains(&v)
+}
+
 /// Sliding speed `Vs = V cos(alpha) sqrt(sx^2 + tan(alpha)^2)` [length/time].
 ///
 /// Written as `V hypot(sx cos(alpha), sin(alpha))` so it stays finite near 90 deg.
@@ -176,6 +189,43 @@ mod tests {
                 matches!(op.check("m"), Err(Error::OutOfDomain { model: "m", .. })),
                 "{op:?}"
             );
+        }
+    }
+
+    #[test]
+    fn the_fused_test_is_the_domain_on_the_ground() {
+        let half_pi = core::f64::consts::FRAC_PI_2;
+        let values = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            MAX_MAGNITUDE,
+            -MAX_MAGNITUDE,
+            MAX_MAGNITUDE * (1.0 + f64::EPSILON),
+            -MAX_MAGNITUDE * (1.0 + f64::EPSILON),
+            0.0,
+            -0.0,
+            1e-300,
+            -1e-300,
+            1.0,
+            1.0 + f64::EPSILON,
+            half_pi,
+            -half_pi,
+            half_pi * (1.0 - f64::EPSILON),
+            -5.0,
+            25.0,
+        ];
+        for &sx in &values {
+            for &alpha in &values {
+                for &fz in &values {
+                    for &v in &values {
+                        let op = OperatingPoint::new(sx, alpha, fz, v);
+                        let want = op.check("m").is_ok() && fz != 0.0;
+                        assert_eq!(in_domain_with_contact(sx, alpha, fz, v), want, "{op:?}");
+                        assert_eq!(in_domain(sx, alpha, fz, v), op.check("m").is_ok());
+                    }
+                }
+            }
         }
     }
 

@@ -269,6 +269,9 @@ macro_rules! model_registry {
         /// [`ModelName::build`], or from a model with `From`.
         #[derive(Debug, Clone, Copy, PartialEq)]
         #[non_exhaustive]
+        // An explicit tag byte: the dispatch of every call reads it and jumps (without
+        // it the tag hides in a niche of a model's option and is decoded on each call).
+        #[repr(u8)]
         pub enum AnyModel {
             $(
                 $(#[$attr])*
