@@ -13,7 +13,9 @@
 //! [`DomainError::Overflow`](crate::DomainError::Overflow)), the mode from the limits
 //! and the stores.
 
-use crate::batch::{drive, BatchSummary, Inputs, OnInvalid, Outputs, Staged, StagedOut, BLOCK};
+use crate::batch::{
+    drive, BatchSummary, Block, Inputs, OnInvalid, Outputs, Staged, StagedOut, BLOCK,
+};
 use crate::error::BatchError;
 use crate::kernel::{Given, Kernel};
 use crate::model::{overflow, TractionModel};
@@ -152,26 +154,24 @@ pub fn evaluate_slices_lanes<M: Kernel + ?Sized, const N: usize>(
     on_invalid: OnInvalid,
 ) -> Result<BatchSummary, BatchError> {
     if out.mz.is_some() {
-        drive(inputs, out, on_invalid, |staged, m, results| {
-            lane_block_out_of_line::<M, N, true>(model, staged, m, results);
-        })
+        drive(inputs, out, on_invalid, LaneBlocks::<M, N, true>(model))
     } else {
-        drive(inputs, out, on_invalid, |staged, m, results| {
-            lane_block_out_of_line::<M, N, false>(model, staged, m, results);
-        })
+        drive(inputs, out, on_invalid, LaneBlocks::<M, N, false>(model))
     }
 }
 
-/// [`lane_block`] as a function of its own (its reference arguments known not to
-/// alias, so the tire's constants stay in registers across the stores).
-#[inline(never)]
-fn lane_block_out_of_line<M: Kernel + ?Sized, const N: usize, const MOMENT: bool>(
-    model: &M,
-    staged: &Staged,
-    m: usize,
-    results: &mut StagedOut,
-) {
-    lane_block::<M, N, MOMENT>(model, staged, m, results);
+/// The [`Block`] kernel of the driver: [`lane_block`] of a model at width `N`, always
+/// inlined (so inside a function with wider target features, e.g. pulp's
+/// `vectorize`, the lanes are compiled at that width).
+pub(crate) struct LaneBlocks<'m, M: ?Sized, const N: usize, const MOMENT: bool>(pub &'m M);
+
+impl<M: Kernel + ?Sized, const N: usize, const MOMENT: bool> Block
+    for LaneBlocks<'_, M, N, MOMENT>
+{
+    #[inline(always)]
+    fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut) {
+        lane_block::<M, N, MOMENT>(self.0, staged, m, results);
+    }
 }
 
 #[cfg(test)]
