@@ -177,7 +177,7 @@ impl<M: Kernel + ?Sized, const N: usize, const MOMENT: bool> Block
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::batch::{Column, INVALID_MODE};
+    use crate::batch::{Column, InvalidPoint, INVALID_MODE};
     use crate::kernel::Forces;
     use crate::{AnyModel, Error, OperatingPoint, Pressure, TireParams, MODEL_NAMES};
     use core::f64::consts::FRAC_PI_2;
@@ -390,7 +390,9 @@ mod tests {
                         );
                         assert_eq!(b.mode[i], INVALID_MODE, "{}", what());
                         expected.invalid += 1;
-                        expected.first_invalid.get_or_insert((i, e));
+                        expected
+                            .first_invalid
+                            .get_or_insert(InvalidPoint { index: i, error: e });
                     }
                 }
             }
@@ -404,7 +406,7 @@ mod tests {
                 OnInvalid::Stop,
             );
             match expected.first_invalid {
-                Some((index, error)) => {
+                Some(InvalidPoint { index, error }) => {
                     assert_eq!(stop, Err(BatchError::Point { index, error }));
                 }
                 None => assert_eq!(stop, Ok(BatchSummary::default())),
