@@ -567,6 +567,15 @@ pub(crate) trait Block {
     fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut);
 }
 
+/// A closure as a block kernel, for paths compiled for the target's own features (its
+/// body may stay a function of its own).
+impl<F: FnMut(&Staged, usize, &mut StagedOut)> Block for F {
+    #[inline(always)]
+    fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut) {
+        self(staged, m, results);
+    }
+}
+
 /// The one block driver of every batch path (scalar slices, SIMD): checks the lengths,
 /// stages each block of [`BLOCK`] inputs, lets `kernel` fill the block's results (and
 /// record its failing points with [`StagedOut::fail`]), applies the [`OnInvalid`]
