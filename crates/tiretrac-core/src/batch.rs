@@ -567,13 +567,30 @@ pub(crate) trait Block {
     fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut);
 }
 
-/// A closure as a block kernel, for paths compiled for the target's own features (its
-/// body may stay a function of its own).
-impl<F: FnMut(&Staged, usize, &mut StagedOut)> Block for F {
+/// A closure as a block kernel (see [`drive`]).
+struct BlockFn<F>(F);
+
+impl<F: FnMut(&Staged, usize, &mut StagedOut)> Block for BlockFn<F> {
     #[inline(always)]
     fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut) {
-        self(staged, m, results);
+        (self.0)(staged, m, results);
     }
+}
+
+/// [`drive_block`] with a closure as the block kernel, for paths compiled for the
+/// target's own features (the closure's body may stay a function of its own).
+#[inline(always)]
+pub(crate) fn drive<K>(
+    inputs: &Inputs<'_>,
+    out: &mut Outputs<'_>,
+    on_invalid: OnInvalid,
+    kernel: K,
+) -> Result<BatchSummary, BatchError>
+where
+    // The staged inputs, the number of points of the block, the block's results.
+    K: FnMut(&Staged, usize, &mut StagedOut),
+{
+    drive_block(inputs, out, on_invalid, BlockFn(kernel))
 }
 
 /// The one block driver of every batch path (scalar slices, SIMD): checks the lengths,
@@ -581,7 +598,7 @@ impl<F: FnMut(&Staged, usize, &mut StagedOut)> Block for F {
 /// record its failing points with [`StagedOut::fail`]), applies the [`OnInvalid`]
 /// policy and copies the results to the outputs.
 #[inline(always)]
-pub(crate) fn drive<K: Block>(
+pub(crate) fn drive_block<K: Block>(
     inputs: &Inputs<'_>,
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
@@ -691,24 +708,10 @@ pub(crate) fn evaluate_slices_scalar<M: TractionModel + ?Sized>(
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
 ) -> Result<BatchSummary, BatchError> {
-    /// [`scalar_block`] with its trigonometry buffers.
-    struct Scalar<'m, M: ?Sized> {
-        model: &'m M,
-        sin: [f64; BLOCK],
-        cos: [f64; BLOCK],
-    }
-    impl<M: TractionModel + ?Sized> Block for Scalar<'_, M> {
-        #[inline(always)]
-        fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut) {
-            scalar_block(self.model, staged, m, results, &mut self.sin, &mut self.cos);
-        }
-    }
-    let kernel = Scalar {
-        model,
-        sin: [0.0; BLOCK],
-        cos: [0.0; BLOCK],
-    };
-    drive(inputs, out, on_invalid, kernel)
+    let (mut sin, mut cos) = ([0.0; BLOCK], [0.0; BLOCK]);
+    drive(inputs, out, on_invalid, |staged, m, results| {
+        scalar_block(model, staged, m, results, &mut sin, &mut cos);
+    })
 }
 
 /// Which batch kernel evaluates a slice call, and for which instruction set.

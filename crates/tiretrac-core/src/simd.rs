@@ -34,8 +34,8 @@ use wide::f64x4;
 use core::any::{Any, TypeId};
 
 use crate::batch::{
-    drive, evaluate_slices_scalar, BatchSummary, Block, Inputs, Isa, OnInvalid, Outputs, Staged,
-    StagedOut, BLOCK,
+    drive_block, evaluate_slices_scalar, BatchSummary, Block, Inputs, Isa, OnInvalid, Outputs,
+    Staged, StagedOut, BLOCK,
 };
 use crate::error::BatchError;
 use crate::model::{overflow, TractionModel};
@@ -155,7 +155,7 @@ fn lanes<M: TractionModel + 'static>(
 ) -> Result<BatchSummary, BatchError> {
     let any = model as &dyn Any;
     if let Some(m) = any.downcast_ref::<HsriNbs1>() {
-        return drive(inputs, out, on_invalid, Four(m, hsri_nbs_1_x4));
+        return drive_block(inputs, out, on_invalid, Four(m, hsri_nbs_1_x4));
     }
     let scalar = [
         TypeId::of::<HsriNbs2>(),
@@ -179,7 +179,7 @@ pub(crate) fn evaluate_slices_generic_simd<M: TractionModel + ?Sized>(
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
 ) -> Result<BatchSummary, BatchError> {
-    drive(inputs, out, on_invalid, Four(model, generic_kernel::<M>))
+    drive_block(inputs, out, on_invalid, Four(model, generic_kernel::<M>))
 }
 
 /// [`simd_block`] of `model` with a four-lane kernel.
