@@ -14,7 +14,7 @@
 //! and the stores.
 
 use crate::batch::{
-    drive, BatchSummary, Block, Inputs, OnInvalid, Outputs, Staged, StagedOut, BLOCK,
+    drive_block, BatchSummary, Block, Inputs, OnInvalid, Outputs, Staged, StagedOut, BLOCK,
 };
 use crate::error::BatchError;
 use crate::kernel::{Given, Kernel};
@@ -154,9 +154,9 @@ pub fn evaluate_slices_lanes<M: Kernel + ?Sized, const N: usize>(
     on_invalid: OnInvalid,
 ) -> Result<BatchSummary, BatchError> {
     if out.mz.is_some() {
-        drive(inputs, out, on_invalid, LaneBlocks::<M, N, true>(model))
+        drive_block(inputs, out, on_invalid, LaneBlocks::<M, N, true>(model))
     } else {
-        drive(inputs, out, on_invalid, LaneBlocks::<M, N, false>(model))
+        drive_block(inputs, out, on_invalid, LaneBlocks::<M, N, false>(model))
     }
 }
 
