@@ -290,7 +290,15 @@ impl<M: ContactModel> TractionModel for ClosedForm<M> {
     // Always inlined into the batch loop (one call site per path).
     #[inline(always)]
     fn evaluate_unchecked(&self, op: &OperatingPoint, slip: &Slip) -> Result<Traction, Error> {
-        Ok(self.forces(self.at(op, slip)).traction())
+        let at = self.at(op, slip);
+        // A model without an aligning moment computes none of its terms (the same
+        // forces and limits, and `mz` is `None` either way).
+        let forces = if M::ALIGNING_MOMENT {
+            self.forces_with::<f64, TireParams, true>(at)
+        } else {
+            self.forces_with::<f64, TireParams, false>(at)
+        };
+        Ok(forces.traction())
     }
 
     fn field_unchecked(
