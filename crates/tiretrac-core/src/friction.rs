@@ -11,7 +11,7 @@ use crate::scalar::Scalar;
 /// would make the road push the tire along its sliding velocity; the library instead
 /// keeps the law where it is non-negative and holds it at zero beyond, so that the
 /// sliding stress vanishes and the result stays finite and continuous.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn speed_dependent_friction<T: Scalar>(mu0: T, speed_sensitivity: T, sliding_speed: T) -> T {
     let factor = T::cst(1.0) - speed_sensitivity * sliding_speed;
@@ -26,7 +26,7 @@ pub fn speed_dependent_friction<T: Scalar>(mu0: T, speed_sensitivity: T, sliding
 
 /// Eq. (30) with the tire's own `mu0` and `As`, at sliding speed `sliding_speed`: the
 /// dynamic friction of the HSRI models (see [`speed_dependent_friction`]).
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn tire_friction<T: Scalar>(tire: &impl TireValues<T>, sliding_speed: T) -> T {
     speed_dependent_friction(

@@ -36,7 +36,7 @@ pub struct AdhesionLimit<T = f64> {
 impl Pressure {
     /// The adhesion limit with the tire's static coefficient `mu0` (eq. 60, 85, 105,
     /// 118: HSRI-NBS-II/III, Goodyear, Sakai) for load `fz` and the slip state `slip`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn static_adhesion_limit<T: Scalar>(
         self,
@@ -53,7 +53,7 @@ impl Pressure {
     }
 
     /// Shape `p(t)` at `t = xi / L` (zero outside `0..=1`).
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn shape<T: Scalar>(self, t: T) -> T {
         let (zero, one) = (T::cst(0.0), T::cst(1.0));
@@ -70,7 +70,7 @@ impl Pressure {
     }
 
     /// `int_0^t p(s) ds`: fraction of the load carried ahead of `t`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn moment0<T: Scalar>(self, t: T) -> T {
         match self {
@@ -80,7 +80,7 @@ impl Pressure {
     }
 
     /// `int_0^t s p(s) ds`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn moment1<T: Scalar>(self, t: T) -> T {
         match self {
@@ -90,7 +90,7 @@ impl Pressure {
     }
 
     /// `int_0^t s^2 p(s) ds`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn moment2<T: Scalar>(self, t: T) -> T {
         match self {
@@ -100,7 +100,7 @@ impl Pressure {
     }
 
     /// `int_0^t p(s)^2 ds` (enters the moment of a sliding region through `u qy - v qx`).
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn square_integral<T: Scalar>(self, t: T) -> T {
         match self {
@@ -110,7 +110,7 @@ impl Pressure {
     }
 
     /// Line load `w qz(xi)` [force/length] for load `fz` on contact length `l`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn line_load<T: Scalar>(self, fz: T, l: T, xi: T) -> T {
         fz / l * self.shape(xi / l)
@@ -123,7 +123,7 @@ impl Pressure {
     /// [`Slip`](crate::Slip)), the friction limit `mu (Fz/L) p(xi/L)`; equating them:
     /// - uniform (eq. 45, 60): `xi_a/L = min(1, mu Fz / (2 |S|))`;
     /// - parabolic (eq. 85, 105, 118): `xi_a/L = max(0, 1 - |S| / (3 mu Fz))`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn adhesion_limit<T: Scalar>(
         self,

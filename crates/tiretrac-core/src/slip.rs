@@ -174,7 +174,7 @@ impl Slip {
 impl<T: Scalar> Slip<T> {
     /// Slip state of the slip `sx` and the slip angle `alpha` \[rad\] for `tire`, in any
     /// number type (for `f64` the same as [`Slip::new`]).
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn of(sx: T, alpha: T, tire: &impl TireValues<T>) -> Self {
         let (sin_alpha, cos_alpha) = alpha.sin_cos();
@@ -183,7 +183,7 @@ impl<T: Scalar> Slip<T> {
 
     /// Slip state from `sx` and the sine and cosine of the slip angle (already computed,
     /// e.g. four at a time by the SIMD batch path); `sy = sin / cos`.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn from_trig(sx: T, sin_alpha: T, cos_alpha: T, tire: &impl TireValues<T>) -> Self {
         let sy = sin_alpha / cos_alpha;
@@ -233,7 +233,7 @@ impl<T: Scalar> Slip<T> {
     /// Sliding speed of fully developed sliding at travel speed `v`,
     /// `Vs = V cos(alpha) hypot(sx, sy)` (eq. 9 with `Vs = Vc`); equal to
     /// [`OperatingPoint::sliding_speed`] within rounding, without further trigonometry.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn sliding_speed(&self, v: T) -> T {
         v * self.cos_alpha * self.slip_norm

@@ -23,7 +23,8 @@ use crate::operating::in_domain;
 use crate::slip::Slip;
 use crate::traction::{Traction, TractionMode};
 
-use super::{LaneTire, Lanes};
+use super::{LaneMask, LaneTire, Lanes};
+use crate::scalar::{Mask, Scalar};
 
 /// One block of staged points (`m <= BLOCK` of them) through the lane kernel of `model`,
 /// `N` points at a time, into `results` (failing points recorded with
@@ -50,34 +51,38 @@ pub(crate) fn lane_block<M: Kernel + ?Sized, const N: usize, const MOMENT: bool>
     let mut j = 0;
     while j < m {
         let lanes = N.min(m - j);
-        let at = |a: &[f64; BLOCK], i: usize| a[(j + i) % BLOCK];
-        let point = |i: usize| {
-            (
-                at(&staged.sx, i),
-                at(&staged.alpha, i),
-                at(&staged.fz, i),
-                at(&staged.v, i),
-            )
-        };
-        let valid: [bool; N] = core::array::from_fn(|i| {
-            let (sx, alpha, fz, v) = point(i);
-            i < lanes && in_domain(sx, alpha, fz, v)
-        });
-        let contact: [bool; N] = core::array::from_fn(|i| valid[i] & (at(&staged.fz, i) != 0.0));
-        // A lane in contact stands in for the others (if there is none, no lane is
-        // computed).
-        let Some(stand_in) = contact.iter().position(|&c| c) else {
-            for (i, &valid) in valid.iter().enumerate().take(lanes) {
-                finish_apart(model, staged, results, j + i, valid, has_moment);
+        let load = |a: &[f64; BLOCK]| -> Lanes<N> {
+            match a.get(j..j + N) {
+                Some(x) => Lanes(core::array::from_fn(|i| x[i % N])),
+                // A width that does not divide the block: the last vector wraps.
+                None => Lanes(core::array::from_fn(|i| a[(j + i) % BLOCK])),
             }
-            j += N;
-            continue;
         };
-        let input = |i: usize| point(if contact[i] { i } else { stand_in });
-        let sx = Lanes(core::array::from_fn(|i| input(i).0));
-        let alpha = Lanes(core::array::from_fn(|i| input(i).1));
-        let fz = Lanes(core::array::from_fn(|i| input(i).2));
-        let v = Lanes(core::array::from_fn(|i| input(i).3));
+        let (sx, alpha, fz, v) = (
+            load(&staged.sx),
+            load(&staged.alpha),
+            load(&staged.fz),
+            load(&staged.v),
+        );
+        let in_block = LaneMask(core::array::from_fn(|i| i < lanes));
+        let valid = domain(sx, alpha, fz, v) & in_block;
+        let contact = valid & !fz.is_eq(Lanes::splat(0.0));
+        let all = contact.all();
+        let (sx, alpha, fz, v) = if all {
+            (sx, alpha, fz, v)
+        } else {
+            // A lane in contact stands in for the others (if there is none, no lane is
+            // computed), so that they cannot send the vector down a rare branch.
+            let Some(k) = contact.0.iter().position(|&c| c) else {
+                for i in 0..lanes {
+                    finish_apart(model, staged, results, j + i, valid.0[i], has_moment);
+                }
+                j += N;
+                continue;
+            };
+            let stand_in = |x: Lanes<N>| Lanes::select(contact, x, Lanes::splat(x.0[k]));
+            (stand_in(sx), stand_in(alpha), stand_in(fz), stand_in(v))
+        };
         let slip = Slip::of(sx, alpha, &tire);
         let at = Given {
             tire: &tire,
@@ -87,34 +92,88 @@ pub(crate) fn lane_block<M: Kernel + ?Sized, const N: usize, const MOMENT: bool>
         };
         let f = model.forces_with::<Lanes<N>, LaneTire<'_>, MOMENT>(at);
         let mz = f.mz.unwrap_or(Lanes::splat(f64::NAN));
-        let mode: [u8; N] = core::array::from_fn(|i| {
-            TractionMode::from_limits(f.adhesion_limit.0[i], f.transition_limit.0[i]).code()
-        });
-        let finite: [bool; N] = core::array::from_fn(|i| {
-            f.fx.0[i].is_finite()
-                & f.fy.0[i].is_finite()
-                & (mz.0[i].is_finite() | !(MOMENT & has_moment))
-        });
-        for i in 0..lanes {
-            let k = (j + i) % BLOCK;
-            if !contact[i] {
-                finish_apart(model, staged, results, k, valid[i], has_moment);
-                continue;
+        let (a, s) = (f.adhesion_limit, f.transition_limit);
+        let mode = mode_codes(a, s);
+        let finite = LaneMask::<N>(core::array::from_fn(|i| {
+            (f.fx.0[i] * 0.0 == 0.0)
+                & (f.fy.0[i] * 0.0 == 0.0)
+                & ((mz.0[i] * 0.0 == 0.0) | !(MOMENT & has_moment))
+        }));
+        if all & finite.all() & (j + N <= BLOCK) {
+            // Every lane in contact with a finite result: whole-vector stores.
+            let put = |dst: &mut [f64; BLOCK], x: Lanes<N>| {
+                if let Some(d) = dst.get_mut(j..j + N) {
+                    d.copy_from_slice(&x.0);
+                }
+            };
+            put(&mut results.fx, f.fx);
+            put(&mut results.fy, f.fy);
+            put(&mut results.mz, mz);
+            put(&mut results.adhesion_limit, a);
+            put(&mut results.transition_limit, s);
+            if let Some(d) = results.mode.get_mut(j..j + N) {
+                d.copy_from_slice(&mode);
             }
-            if !finite[i] {
-                // Beyond the floating-point range: the typed error, as `evaluate` gives.
-                results.fail(k, overflow(model.name()));
-                continue;
+        } else {
+            // Lane by lane (the same lane of several vectors).
+            #[allow(clippy::needless_range_loop)]
+            for i in 0..lanes {
+                let k = (j + i) % BLOCK;
+                if !contact.0[i] {
+                    finish_apart(model, staged, results, k, valid.0[i], has_moment);
+                } else if !finite.0[i] {
+                    // Beyond the floating-point range: the typed error, as `evaluate` gives.
+                    results.fail(k, overflow(model.name()));
+                } else {
+                    results.fx[k] = f.fx.0[i];
+                    results.fy[k] = f.fy.0[i];
+                    results.mz[k] = mz.0[i];
+                    results.adhesion_limit[k] = a.0[i];
+                    results.transition_limit[k] = s.0[i];
+                    results.mode[k] = mode[i];
+                }
             }
-            results.fx[k] = f.fx.0[i];
-            results.fy[k] = f.fy.0[i];
-            results.mz[k] = mz.0[i];
-            results.adhesion_limit[k] = f.adhesion_limit.0[i];
-            results.transition_limit[k] = f.transition_limit.0[i];
-            results.mode[k] = mode[i];
         }
         j += N;
     }
+}
+
+/// The lanes inside the common domain: [`in_domain`] lane by lane.
+#[inline(always)]
+fn domain<const N: usize>(sx: Lanes<N>, alpha: Lanes<N>, fz: Lanes<N>, v: Lanes<N>) -> LaneMask<N> {
+    LaneMask(core::array::from_fn(|i| {
+        in_domain(sx.0[i], alpha.0[i], fz.0[i], v.0[i])
+    }))
+}
+
+/// [`TractionMode::from_limits`]'s code lane by lane, as selects (branch-free).
+#[inline(always)]
+fn mode_codes<const N: usize>(a: Lanes<N>, s: Lanes<N>) -> [u8; N] {
+    let (zero, one) = (Lanes::splat(0.0), Lanes::splat(1.0));
+    let code = |m: TractionMode| Lanes::splat(f64::from(m.code()));
+    let sel = Lanes::select;
+    let no_adhesion = sel(
+        s.is_le(zero),
+        code(TractionMode::CompleteSliding),
+        code(TractionMode::TransitionSliding),
+    );
+    let adhesion = sel(
+        s.is_le(a),
+        code(TractionMode::AdhesionSliding),
+        sel(
+            s.is_ge(one),
+            code(TractionMode::AdhesionTransition),
+            code(TractionMode::AdhesionTransitionSliding),
+        ),
+    );
+    let c = sel(
+        a.is_ge(one),
+        code(TractionMode::CompleteAdhesion),
+        sel(a.is_le(zero), no_adhesion, adhesion),
+    );
+    // The codes are small whole numbers: exact conversions.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    c.0.map(|x| x as u8)
 }
 
 /// Point `k` of the block outside the lane computation: off the ground (valid, `Fz = 0`)

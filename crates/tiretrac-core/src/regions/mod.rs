@@ -63,7 +63,7 @@ impl<T: Scalar> Add for RegionForces<T> {
 
 /// Tread stiffness per unit contact length, `(w kx, w ky)` [force/length^2]: eq. (40)-(41),
 /// `Cs = w kx L^2 / 2`, `Calpha = w ky L^2 / 2`, solved for the tread element rates.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn tread_stiffness<T: Scalar>(tire: &impl TireValues<T>) -> (T, T) {
     let l2 = tire.contact_length() * tire.contact_length();
@@ -412,7 +412,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
 /// by `Fx/Kx`, `Fy/Ky` with the forces, which moves the lines of action of `Fy` and `Fx`
 /// and adds `Fx Fy (1/Kx - 1/Ky)`. Zero for a rigid carcass (`Kx = Ky = inf`); Sakai's
 /// rigid-beam base (`1/Kx = 0`) gives `-Fx Fy / Ky` (eq. 113, 117).
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn carcass_moment<T: Scalar>(fx: T, fy: T, kx: T, ky: T) -> T {
     let one = T::cst(1.0);

@@ -33,7 +33,7 @@ use crate::scalar::Scalar;
 /// [`adhesion_region`](super::adhesion_region) is the special case
 /// `G = 2 (Cs sx, Calpha sy)/(1-sx)`, `d = (sx, sy)/(1-sx)`, written there in a form
 /// that stays finite at lock.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn linear_region<T: Scalar>(
     tire: &impl TireValues<T>,
@@ -70,7 +70,7 @@ pub fn linear_region<T: Scalar>(
 ///
 /// `(P0 - P1)/(1 - t0) = int (1-t)/(1-t0) p dt` is the load-weighted mean of the
 /// displacement profile; it stays bounded as `t0 -> 1`.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn relaxing_sliding_region<T: Scalar>(
     tire: &impl TireValues<T>,

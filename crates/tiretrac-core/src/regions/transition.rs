@@ -128,7 +128,7 @@ impl<T: Scalar> HsriContact<T> {
 /// A value at or below the adhesion limit means an instantaneous transition (the caller
 /// compares with `xi_a`); `1` means the transition runs to the contact exit (or there
 /// is no slip). At lock (`sx = 1`) it is 0. `mu` is the dynamic coefficient of eq. (30).
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn transition_limit<T: Scalar>(
     pressure: Pressure,
@@ -181,7 +181,7 @@ pub fn transition_limit<T: Scalar>(
 /// - `Mzt = -L^2 <f, qy> + L (1/(w kx) - 1/(w ky)) <qx, qy>`.
 ///
 /// Zero when `end <= start`.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn linear_transition_region<T: Scalar>(
     tire: &impl TireValues<T>,
@@ -195,7 +195,7 @@ pub fn linear_transition_region<T: Scalar>(
 
 /// [`linear_transition_region`]; without `MOMENT` the forces only (moment not
 /// computed, zero).
-#[inline]
+#[inline(always)]
 pub(crate) fn linear_transition_region_with<T: Scalar, const MOMENT: bool>(
     tire: &impl TireValues<T>,
     start: T,
@@ -373,7 +373,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, 
 /// `w(t) = (end - t)(1 - t) / ((end - start)(1 - start))`, the parabola that is 1 at the
 /// adhesion limit and vanishes at the transition limit and at the contact exit.
 /// Requires `start < end <= 1`.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn exit_anchored_weight<T: Scalar>(start: T, end: T, t: T) -> T {
     let one = T::cst(1.0);
@@ -383,6 +383,7 @@ pub fn exit_anchored_weight<T: Scalar>(start: T, end: T, t: T) -> T {
 /// `(int w, int t w, int w^2, int p w)` over `start..end` for the
 /// [`exit_anchored_weight`] `w`, written in `h = end - start`, `b = 1 - start` (all
 /// terms without cancellation, so short regions keep full relative accuracy).
+#[inline(always)]
 fn exit_anchored_integrals<T: Scalar>(pressure: Pressure, start: T, end: T) -> (T, T, T, T) {
     let a = start;
     let h = end - start;
@@ -423,7 +424,7 @@ fn exit_anchored_integrals<T: Scalar>(pressure: Pressure, start: T, end: T) -> (
 /// `W2 = h (10 b^2 - 5 b h + h^2)/(30 b^2)`, parabolic
 /// `PW = h [5 start (6b^2 - 4bh + h^2) + h (10 b^2 - 10 b h + 3 h^2)]/(10 b)` (uniform:
 /// `PW = W0`). Zero when `end <= start`.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn parabolic_transition_region<T: Scalar>(
     tire: &impl TireValues<T>,
@@ -439,7 +440,7 @@ pub fn parabolic_transition_region<T: Scalar>(
 
 /// [`parabolic_transition_region`]; without `MOMENT` the forces only (moment not
 /// computed, zero).
-#[inline]
+#[inline(always)]
 pub(crate) fn parabolic_transition_region_with<T: Scalar, const MOMENT: bool>(
     tire: &impl TireValues<T>,
     pressure: Pressure,
@@ -510,7 +511,7 @@ impl ThreeRegions {
 }
 
 /// The adhesion-limit stress line load as a vector, `q_a e` (finite at lock).
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn adhesion_limit_stress<T: Scalar>(slip: &Slip<T>, limit: AdhesionLimit<T>) -> (T, T) {
     let (ex, ey) = slip.stress_direction;
