@@ -8,7 +8,11 @@
 //! target features (pulp's tokens, safe code), and the CPU's features pick one per call;
 //! without `std` the target's static features do.
 //!
-//! The kernels, built on [`wide`]'s `f64x4`:
+//! The kernels: HSRI-NBS-II/III, Goodyear and Sakai run the lane kernel of their one
+//! generic physics ([`lanes`](crate::lanes)), eight points at a time with AVX2 and
+//! AVX-512, four on the baseline, without the moment when no `mz` output is asked for.
+//! HSRI-NBS-I and model types outside the registry use the four-lane kernels here,
+//! built on [`wide`]'s `f64x4`:
 //! - [`SlipX4`]: the [`Slip`] state of four points, including the trigonometry
 //!   (`sin`/`cos` of the slip angle, [`sin_cos_half_pi`]: `wide`'s `sin_cos` algorithm
 //!   specialised to `|alpha| <= 90 deg`; `tan = sin/cos`)
@@ -31,13 +35,13 @@
 
 use wide::f64x4;
 
-use core::any::{Any, TypeId};
+use core::any::Any;
 
 use crate::batch::{
-    drive_block, evaluate_slices_scalar, BatchSummary, Block, Inputs, Isa, OnInvalid, Outputs,
-    Staged, StagedOut, BLOCK,
+    drive_block, BatchSummary, Block, Inputs, Isa, OnInvalid, Outputs, Staged, StagedOut, BLOCK,
 };
 use crate::error::BatchError;
+use crate::lanes::evaluate_slices_lanes;
 use crate::model::{overflow, TractionModel};
 use crate::models::{Goodyear, HsriNbs1, HsriNbs2, HsriNbs3, Sakai};
 use crate::operating::OperatingPoint;
@@ -102,13 +106,112 @@ pub(crate) fn has_avx512() -> bool {
 }
 
 /// The data-parallel slice API of `model` with the kernel `isa` (one of the SIMD ones,
-/// available: see [`Isa::or_narrower`]): with `std` on x86-64 the whole batch loop runs
-/// inside a function compiled for `isa`'s instruction set (pulp's token
-/// `vectorize`), so that every inlined operation of the kernel uses it; elsewhere the
-/// loop as compiled for the target.
+/// available: see [`Isa::or_narrower`]): the model's kind of kernel is chosen first
+/// (one function per model and instruction set), then with `std` on x86-64 the whole
+/// batch loop runs inside a function compiled for `isa`'s instruction set (pulp's
+/// token `vectorize`), so that every inlined operation of the kernel uses it; elsewhere
+/// the loop as compiled for the target.
+///
+/// HSRI-NBS-II/III, Goodyear and Sakai: the lane kernel of the model's generic physics
+/// ([`evaluate_slices_lanes`]), without the moment when no `mz` output is asked for.
+/// HSRI-NBS-I: the hand-written four-lane closed form, measured cheaper than the
+/// generic lane kernel (callgrind, mixed grid: 171 against 227 instructions per point
+/// on the baseline, 170 against 200 with AVX2). Any other model type (one that is not a
+/// [`Kernel`](crate::Kernel)): the generic four-lane kernel, the slip state of four
+/// points at once ([`SlipX4`]), then each lane's
+/// [`evaluate_unchecked`](TractionModel::evaluate_unchecked).
 #[inline]
 pub(crate) fn evaluate_slices_simd<M: TractionModel + 'static>(
     model: &M,
+    inputs: &Inputs<'_>,
+    out: &mut Outputs<'_>,
+    on_invalid: OnInvalid,
+    isa: Isa,
+) -> Result<BatchSummary, BatchError> {
+    let any = model as &dyn Any;
+    if let Some(m) = any.downcast_ref::<HsriNbs1>() {
+        return with_isa(HandNbs1(m), inputs, out, on_invalid, isa);
+    }
+    macro_rules! registry {
+        ($($t:ty),*) => {$(
+            if let Some(m) = any.downcast_ref::<$t>() {
+                return with_isa(LaneKernel(m), inputs, out, on_invalid, isa);
+            }
+        )*};
+    }
+    registry!(HsriNbs2, Goodyear, Sakai, HsriNbs3);
+    with_isa(GenericFour(model), inputs, out, on_invalid, isa)
+}
+
+/// Points per vector of the lane kernel in the AVX-512 build: one `zmm` register per
+/// quantity.
+const LANES_AVX512: usize = 8;
+/// Points per vector in the AVX2 build: two `ymm` registers per quantity.
+const LANES_AVX2: usize = 8;
+/// Points per vector in the baseline build: two SSE2 registers per quantity.
+const LANES_BASE: usize = 4;
+
+/// A batch loop of one model, for `N` lanes where the kernel has a choice (always
+/// inlined into the function of the instruction set it runs with).
+trait Batch {
+    fn run<const N: usize>(
+        &self,
+        inputs: &Inputs<'_>,
+        out: &mut Outputs<'_>,
+        on_invalid: OnInvalid,
+    ) -> Result<BatchSummary, BatchError>;
+}
+
+/// The lane kernel of a model of the registry.
+struct LaneKernel<'m, M: ?Sized>(&'m M);
+
+impl<M: crate::Kernel + ?Sized> Batch for LaneKernel<'_, M> {
+    #[inline(always)]
+    fn run<const N: usize>(
+        &self,
+        inputs: &Inputs<'_>,
+        out: &mut Outputs<'_>,
+        on_invalid: OnInvalid,
+    ) -> Result<BatchSummary, BatchError> {
+        evaluate_slices_lanes::<M, N>(self.0, inputs, out, on_invalid)
+    }
+}
+
+/// HSRI-NBS-I's four-lane closed form.
+struct HandNbs1<'m>(&'m HsriNbs1);
+
+impl Batch for HandNbs1<'_> {
+    #[inline(always)]
+    fn run<const N: usize>(
+        &self,
+        inputs: &Inputs<'_>,
+        out: &mut Outputs<'_>,
+        on_invalid: OnInvalid,
+    ) -> Result<BatchSummary, BatchError> {
+        drive_block(inputs, out, on_invalid, Four(self.0, hsri_nbs_1_x4))
+    }
+}
+
+/// The generic four-lane kernel of any model type.
+struct GenericFour<'m, M: ?Sized>(&'m M);
+
+impl<M: TractionModel + ?Sized> Batch for GenericFour<'_, M> {
+    #[inline(always)]
+    fn run<const N: usize>(
+        &self,
+        inputs: &Inputs<'_>,
+        out: &mut Outputs<'_>,
+        on_invalid: OnInvalid,
+    ) -> Result<BatchSummary, BatchError> {
+        evaluate_slices_generic_simd(self.0, inputs, out, on_invalid)
+    }
+}
+
+/// `batch` compiled for `isa` (with `std` on x86-64; the target's own features
+/// otherwise).
+#[inline(always)]
+fn with_isa<B: Batch>(
+    batch: B,
     inputs: &Inputs<'_>,
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
@@ -118,55 +221,50 @@ pub(crate) fn evaluate_slices_simd<M: TractionModel + 'static>(
     match isa {
         Isa::Avx512 => {
             if let Some(token) = pulp::x86::V4::try_new() {
-                return token.vectorize(|| lanes(model, inputs, out, on_invalid));
+                return token.vectorize(Run::<B, LANES_AVX512> {
+                    batch: &batch,
+                    inputs,
+                    out,
+                    on_invalid,
+                });
             }
         }
         Isa::Avx2 => {
             if let Some(token) = pulp::x86::V3::try_new() {
-                return token.vectorize(|| lanes(model, inputs, out, on_invalid));
+                return token.vectorize(Run::<B, LANES_AVX2> {
+                    batch: &batch,
+                    inputs,
+                    out,
+                    on_invalid,
+                });
             }
         }
         _ => {}
     }
     #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
     let _ = isa;
-    lanes(model, inputs, out, on_invalid)
+    batch.run::<LANES_BASE>(inputs, out, on_invalid)
 }
 
-/// The batch loop of the data-parallel path, for the instruction set of the caller
-/// (always inlined): one driver, the block kernel chosen by the model's type.
-///
-/// HSRI-NBS-I: its closed form on four lanes (`hsri_nbs_1_x4`); HSRI-NBS-II/III,
-/// Goodyear and Sakai: the scalar block kernel (for them the generic four-lane path
-/// measured slower, see below); any other model: the generic kernel, the slip state of
-/// four points at once ([`SlipX4`]), then each lane's
-/// [`evaluate_unchecked`](TractionModel::evaluate_unchecked).
-///
-/// For HSRI-NBS-II/III on baseline x86-64 the generic path measured 530 and 621
-/// instructions per point against 447 and 538 for the scalar blocks
-/// (`benches/callgrind.sh`, mixed grid): unpacking the four lanes' slip states costs
-/// more than the vector trigonometry saves.
-#[inline(always)]
-fn lanes<M: TractionModel + 'static>(
-    model: &M,
-    inputs: &Inputs<'_>,
-    out: &mut Outputs<'_>,
+/// One batch loop as the operation of pulp's `vectorize`: a type whose `call` is
+/// always inlined into the `#[target_feature]` function (a closure's body could stay a
+/// function of its own, compiled without those features).
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+struct Run<'a, 'i, 'o, B, const N: usize> {
+    batch: &'a B,
+    inputs: &'a Inputs<'i>,
+    out: &'a mut Outputs<'o>,
     on_invalid: OnInvalid,
-) -> Result<BatchSummary, BatchError> {
-    let any = model as &dyn Any;
-    if let Some(m) = any.downcast_ref::<HsriNbs1>() {
-        return drive_block(inputs, out, on_invalid, Four(m, hsri_nbs_1_x4));
+}
+
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+impl<B: Batch, const N: usize> pulp::NullaryFnOnce for Run<'_, '_, '_, B, N> {
+    type Output = Result<BatchSummary, BatchError>;
+
+    #[inline(always)]
+    fn call(self) -> Self::Output {
+        self.batch.run::<N>(self.inputs, self.out, self.on_invalid)
     }
-    let scalar = [
-        TypeId::of::<HsriNbs2>(),
-        TypeId::of::<HsriNbs3>(),
-        TypeId::of::<Goodyear>(),
-        TypeId::of::<Sakai>(),
-    ];
-    if scalar.contains(&TypeId::of::<M>()) {
-        return evaluate_slices_scalar(model, inputs, out, on_invalid);
-    }
-    evaluate_slices_generic_simd(model, inputs, out, on_invalid)
 }
 
 /// The generic SIMD path for any model: the slip state ([`SlipX4`], including the

@@ -206,6 +206,9 @@ fn finish_apart<M: TractionModel + ?Sized>(
 ///
 /// # Errors
 /// As [`EvaluateSlices::evaluate_slices`](crate::EvaluateSlices::evaluate_slices).
+// Always inlined: the run-time dispatch calls it inside functions with wider target
+// features (pulp's `vectorize`), where only inlined code gets them.
+#[inline(always)]
 pub fn evaluate_slices_lanes<M: Kernel + ?Sized, const N: usize>(
     model: &M,
     inputs: &Inputs<'_>,
