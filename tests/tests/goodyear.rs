@@ -387,3 +387,30 @@ fn carcass_term_is_the_documented_one() {
         assert_eq!(m.carcass_moment(fx, fy), expect, "{fx} {fy}");
     }
 }
+
+/// Spot checks at a few points whose values are known by hand.
+mod unit {
+    use tiretrac_core::{Goodyear, OperatingPoint, TireParams, TractionMode, TractionModel};
+
+    #[test]
+    fn full_sliding_before_lock_and_bounded_moment() {
+        let m = Goodyear::new(TireParams::fr70_14());
+        // Straight braking: adhesion vanishes at sx = 3 mu0 Fz/(Cs + 3 mu0 Fz) (III-14).
+        let before = m
+            .evaluate(&OperatingPoint::new(0.15, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(before.mode, TractionMode::AdhesionSliding);
+        let after = m
+            .evaluate(&OperatingPoint::new(0.16, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(after.mode, TractionMode::CompleteSliding);
+        assert!((after.fx + 1000.0).abs() < 1e-9);
+        let lock = m
+            .evaluate(&OperatingPoint::new(1.0, 0.2, 1000.0, 25.0))
+            .unwrap();
+        assert!(lock.mz.unwrap().is_finite());
+        assert!(m
+            .report_moment(&OperatingPoint::new(1.0, 0.2, 1000.0, 25.0))
+            .is_err());
+    }
+}

@@ -221,3 +221,45 @@ proptest! {
         prop_assert_eq!(TireParams::new(d).is_ok(), allowed);
     }
 }
+
+/// Spot checks at a few points whose values are known by hand.
+mod unit {
+    use tiretrac_core::{
+        HsriNbs1, OperatingPoint, TireParams, Traction, TractionMode, TractionModel,
+    };
+
+    #[test]
+    fn complete_adhesion_is_linear_and_lock_is_full_sliding() {
+        let m = HsriNbs1::new(TireParams::fr70_14());
+        let small = m
+            .evaluate(&OperatingPoint::new(0.01, 0.01, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(small.mode, TractionMode::CompleteAdhesion);
+        assert!((small.fx + 16_000.0 * 0.01 / 0.99).abs() < 1e-9);
+        assert!((small.fy + 8_000.0 * f64::tan(0.01) / 0.99).abs() < 1e-9);
+        assert_eq!(small.mz, None);
+        // eq. (47)-(48): straight-ahead lock, Fx = -mu0 (1 - As V) Fz.
+        let lock = m
+            .evaluate(&OperatingPoint::new(1.0, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(lock.mode, TractionMode::CompleteSliding);
+        assert!((lock.fx + 1000.0 * (1.0 - 0.0035 * 25.0)).abs() < 1e-9);
+        assert_eq!(lock.fy, 0.0);
+    }
+
+    #[test]
+    fn no_contact_and_zero_slip() {
+        let m = HsriNbs1::new(TireParams::fr70_14());
+        let off = m
+            .evaluate(&OperatingPoint::new(0.5, 0.1, 0.0, 25.0))
+            .unwrap();
+        assert_eq!(off, Traction::no_contact(false));
+        let free = m
+            .evaluate(&OperatingPoint::new(0.0, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(
+            (free.fx, free.fy, free.mode),
+            (0.0, 0.0, TractionMode::CompleteAdhesion)
+        );
+    }
+}

@@ -244,3 +244,26 @@ fn carcass_term_is_the_documented_one() {
         assert_eq!(m.carcass_moment(fx, fy), expect, "{fx} {fy}");
     }
 }
+
+/// Spot checks at a few points whose values are known by hand.
+mod unit {
+    use tiretrac_core::{HsriNbs2, OperatingPoint, TireParams, TractionMode, TractionModel};
+
+    #[test]
+    fn lock_and_free_rolling() {
+        let m = HsriNbs2::new(TireParams::fr70_14());
+        // eq. (69): locked wheel, Fx = -mu Fz cos theta with mu = mu0 (1 - As V).
+        let lock = m
+            .evaluate(&OperatingPoint::new(1.0, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(lock.mode, TractionMode::CompleteSliding);
+        assert!((lock.fx + 1000.0 * (1.0 - 0.0035 * 25.0)).abs() < 1e-9);
+        assert_eq!(lock.fy, 0.0);
+        let free = m
+            .evaluate(&OperatingPoint::new(0.0, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!((free.fx, free.fy), (0.0, 0.0));
+        assert_eq!(free.mode, TractionMode::CompleteAdhesion);
+        assert_eq!(free.mz, Some(0.0));
+    }
+}

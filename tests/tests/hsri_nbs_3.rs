@@ -4,7 +4,7 @@
 mod transition_support;
 
 use tiretrac_core::quadrature::integrate;
-use tiretrac_core::regions::{carcass_moment, sliding_region};
+use tiretrac_core::regions::{carcass_moment, sliding_region, SlidingStress};
 use tiretrac_core::{
     AnyModel, HsriNbs3, OperatingPoint, Pressure, Region, TireParams, TractionMode, TractionModel,
 };
@@ -183,7 +183,8 @@ fn statement_12_transition_without_adhesion_is_full_sliding() {
                 let mu = m.friction(&o);
                 let h = o.sx.hypot(o.alpha.tan());
                 let friction = (mu * o.sx / h, mu * o.alpha.tan() / h);
-                let full = sliding_region(&tire, Pressure::Parabolic, o.fz, friction, 0.0);
+                let stress = SlidingStress::new(&tire, Pressure::Parabolic, o.fz, friction);
+                let full = sliding_region(&stress, 0.0);
                 let mz = full.mz + carcass_moment(fx, fy, 1000.0, 500.0);
                 let mz_scale = o.fz * tire.contact_length();
                 assert!(
@@ -368,5 +369,24 @@ fn carcass_term_is_the_documented_one() {
             tire.carcass_stiffness_y(),
         );
         assert_eq!(m.carcass_moment(fx, fy), expect, "{fx} {fy}");
+    }
+}
+
+/// Spot checks at a few points whose values are known by hand.
+mod unit {
+    use tiretrac_core::{HsriNbs3, OperatingPoint, TireParams, TractionMode, TractionModel};
+
+    #[test]
+    fn complete_adhesion_only_without_slip() {
+        let m = HsriNbs3::new(TireParams::fr70_14());
+        let free = m
+            .evaluate(&OperatingPoint::new(0.0, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(free.mode, TractionMode::CompleteAdhesion);
+        assert_eq!((free.fx, free.fy, free.mz), (0.0, 0.0, Some(0.0)));
+        let small = m
+            .evaluate(&OperatingPoint::new(1e-6, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(small.mode, TractionMode::AdhesionTransitionSliding);
     }
 }

@@ -422,3 +422,32 @@ fn carcass_term_is_the_documented_one() {
         assert_eq!(m.carcass_moment(fx, fy), expect, "{fx} {fy}");
     }
 }
+
+/// Spot checks at a few points whose values are known by hand.
+mod unit {
+    use tiretrac_core::{OperatingPoint, Sakai, TireParams, TractionMode, TractionModel};
+
+    #[test]
+    fn full_sliding_is_the_orthotropic_friction() {
+        let m = Sakai::new(TireParams::fr70_14());
+        let op = OperatingPoint::new(0.5, 0.3, 1000.0, 25.0);
+        let t = m.evaluate(&op).unwrap();
+        assert_eq!(t.mode, TractionMode::CompleteSliding);
+        let s = f64::hypot(0.5, f64::tan(0.3));
+        assert!((t.fx + 900.0 * 0.5 / s).abs() < 1e-9);
+        assert!((t.fy + 900.0 * f64::tan(0.3) / s).abs() < 1e-9);
+        // Symmetric pressure, v = 0: only the carcass term remains.
+        assert!((t.mz.unwrap() + t.fx * t.fy / 500.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn no_discontinuity_straight_ahead_with_mu_x_equal_mu0() {
+        let mut d = *TireParams::fr70_14().data();
+        d.sliding_friction_x = d.static_friction;
+        let m = Sakai::new(TireParams::new(d).unwrap());
+        let j = m
+            .discontinuity(&OperatingPoint::new(0.05, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert!(j.du.abs() < 1e-15 && j.dv == 0.0 && j.dqx.abs() < 1e-9);
+    }
+}

@@ -2,7 +2,7 @@
 //! registered model integrate to the forces and moment the model reports, and the
 //! comparison paths of the report's figures equal point-wise evaluation.
 
-use tiretrac_core::sweep::{adhesion_loss_points, compare, integrate_patch, sweep, Grid, SlipLine};
+use tiretrac_core::sweep::{compare, integrate_patch, sweep, Grid, SlipLine, Switch};
 use tiretrac_core::{AnyModel, OperatingPoint, TireParams, Traction, TractionModel, MODEL_NAMES};
 
 /// Patch integrals vs the model's closed forms, relative to Fz (forces) and Fz L
@@ -91,7 +91,7 @@ fn report_comparison_paths_equal_pointwise_evaluation() {
         for deg in [0.0, 4.0, 8.0, 12.0, 16.0] {
             let path = SlipLine::sx(f64::to_radians(deg), fz, v).path(Grid::linspace(0.0, 1.0, 41));
             let mut found = [0.0; 2];
-            let k = adhesion_loss_points(m, &path, &mut found).unwrap();
+            let k = Switch::Adhesion.points(m, &path, &mut found).unwrap();
             assert!(k <= 1, "{} {deg}: {found:?}", m.name());
             if k == 1 {
                 let x = found[0];

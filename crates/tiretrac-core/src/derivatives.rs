@@ -195,8 +195,7 @@ pub trait Differentiable: Kernel {
         &self,
         op: &OperatingPoint,
     ) -> Result<(Traction, InputJacobian), Error> {
-        let t = self.evaluate(op)?;
-        Ok((t, input_jacobian(self, op)?))
+        Ok((self.evaluate(op)?, input_jacobian(self, op)?))
     }
 
     /// The evaluation and the derivatives with respect to the operating point and to
@@ -208,8 +207,7 @@ pub trait Differentiable: Kernel {
         &self,
         op: &OperatingPoint,
     ) -> Result<(Traction, Derivatives), Error> {
-        let t = self.evaluate(op)?;
-        Ok((t, derivatives(self, op)?))
+        Ok((self.evaluate(op)?, derivatives(self, op)?))
     }
 }
 
@@ -278,13 +276,15 @@ fn run<M: Kernel + ?Sized, const N: usize>(
     }
 }
 
-/// The gradients of the kernel at a checked `op`, inputs at `0..NI`, parameters (when
-/// `offset` is given) from `offset` on; at zero slip `alpha` in a second pass.
+/// The gradients of the kernel at `op` (checked like
+/// [`evaluate`](crate::TractionModel::evaluate)), inputs at `0..NI`, parameters (when
+/// `params`) from `NI` on; at zero slip `alpha` in a second pass.
 fn gradients<M: Kernel + ?Sized, const N: usize>(
     model: &M,
     op: &OperatingPoint,
     params: bool,
 ) -> Result<Forces<SVector<f64, N>>, Error> {
+    op.check(model.name())?;
     let data = model.tire().data();
     let tire = dual_tire::<N>(data, params.then_some(NI));
     // At lock: the left-hand derivatives, just short of it (see the module documentation).
@@ -350,6 +350,17 @@ fn input_gradient<const N: usize>(g: &SVector<f64, N>) -> InputGradient {
     }
 }
 
+impl InputJacobian {
+    /// The input part (`0..NI`) of the gradients `f`.
+    fn of<const N: usize>(f: &Forces<SVector<f64, N>>) -> Self {
+        Self {
+            fx: input_gradient(&f.fx),
+            fy: input_gradient(&f.fy),
+            mz: f.mz.as_ref().map(input_gradient),
+        }
+    }
+}
+
 fn param_gradient<const N: usize>(g: &SVector<f64, N>) -> ParamGradient {
     let mut p = [0.0; 9];
     for (k, x) in p.iter_mut().enumerate() {
@@ -367,13 +378,7 @@ pub fn input_jacobian<M: Kernel + ?Sized>(
     model: &M,
     op: &OperatingPoint,
 ) -> Result<InputJacobian, Error> {
-    op.check(model.name())?;
-    let f = gradients::<M, NI>(model, op, false)?;
-    Ok(InputJacobian {
-        fx: input_gradient(&f.fx),
-        fy: input_gradient(&f.fy),
-        mz: f.mz.as_ref().map(input_gradient),
-    })
+    Ok(InputJacobian::of(&gradients::<M, NI>(model, op, false)?))
 }
 
 /// All derivatives at `op` (checked like [`evaluate`](crate::TractionModel::evaluate)).
@@ -384,14 +389,9 @@ pub fn derivatives<M: Kernel + ?Sized>(
     model: &M,
     op: &OperatingPoint,
 ) -> Result<Derivatives, Error> {
-    op.check(model.name())?;
     let f = gradients::<M, NA>(model, op, true)?;
     Ok(Derivatives {
-        inputs: InputJacobian {
-            fx: input_gradient(&f.fx),
-            fy: input_gradient(&f.fy),
-            mz: f.mz.as_ref().map(input_gradient),
-        },
+        inputs: InputJacobian::of(&f),
         params: ParamJacobian {
             fx: param_gradient(&f.fx),
             fy: param_gradient(&f.fy),

@@ -56,7 +56,7 @@ pub use engine::{ContactPatchModel, PressureDistribution};
 pub use error::{BatchError, DomainError, Error};
 pub use kernel::{Forces, Given, Kernel};
 pub use load::{LoadDependence, LoadPoint, LoadScaling, LoadTable};
-pub use model::{ClosedForm, ContactModel, TractionModel};
+pub use model::{ClosedForm, ContactModel, SpeedDependentFriction, TractionModel};
 pub use models::types::*;
 pub use models::{AnyModel, ModelName, UnknownModel, MODEL_NAMES};
 pub use operating::OperatingPoint;

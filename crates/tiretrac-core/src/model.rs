@@ -1,6 +1,7 @@
 //! The trait every traction model implements.
 
 use crate::error::{BatchError, DomainError, Error};
+use crate::friction::tire_friction;
 use crate::kernel::{Given, Kernel};
 use crate::operating::OperatingPoint;
 use crate::params::{TireParams, TireValues};
@@ -166,11 +167,12 @@ pub trait TractionModel {
 pub trait ContactModel: Copy {
     /// Registry name, e.g. `"hsri_nbs_1"`.
     const NAME: &'static str;
-    /// Whether the model defines an aligning moment (by default it does).
+    /// Whether the model defines an aligning moment (by default it does; without one,
+    /// `Traction::mz` is `None` and there is no carcass term).
     const ALIGNING_MOMENT: bool = true;
 
     /// The model's carcass (eq. 23-26) for the tire values `tire`; by default the tire's
-    /// springs `Kx`, `Ky`.
+    /// springs `Kx`, `Ky`. Used only by a model with an aligning moment.
     #[inline(always)]
     fn carcass<T: Scalar>(&self, tire: &impl TireValues<T>) -> Carcass<T> {
         Carcass::of(tire)
@@ -255,6 +257,19 @@ impl<M: ContactModel> ClosedForm<M> {
     }
 }
 
+/// A contact model whose friction is the tire's speed-dependent `mu = mu0 (1 - As Vs)`
+/// (eq. 30): the HSRI models.
+pub trait SpeedDependentFriction: ContactModel {}
+
+impl<M: SpeedDependentFriction> ClosedForm<M> {
+    /// Dynamic friction coefficient at `op`: eq. (30) at the full-sliding speed
+    /// `Vs = V cos(alpha) sqrt(sx^2 + sy^2)` (eq. 9, Appendix II).
+    #[must_use]
+    pub fn friction(&self, op: &OperatingPoint) -> f64 {
+        tire_friction(&self.tire, op.sliding_speed())
+    }
+}
+
 impl<M: ContactModel> TractionModel for ClosedForm<M> {
     fn name(&self) -> &'static str {
         M::NAME
@@ -272,9 +287,14 @@ impl<M: ContactModel> TractionModel for ClosedForm<M> {
         Self { tire, ..*self }
     }
 
+    /// The model's carcass; rigid for a model without an aligning moment.
     #[inline]
     fn carcass(&self) -> Carcass {
-        self.pieces.carcass(&self.tire)
+        if M::ALIGNING_MOMENT {
+            self.pieces.carcass(&self.tire)
+        } else {
+            Carcass::Rigid
+        }
     }
 
     // Always inlined into the batch loop (one call site per path).

@@ -9,7 +9,7 @@
 //! | NMDGT2, `ISW1 = 1`: all five models straight ahead (`alpha = 0`, Fx over `sx`; Figure 30) | [`SlipLine::straight_ahead`] + [`compare`] |
 //! | NMDGT2, `ISW1 = 2`: all five models free rolling (`sx = 0`, Fy and Mz over `alpha`; Figures 32, 36) | [`SlipLine::free_rolling`] + [`compare`] |
 //! | Fx-Fy interaction at fixed slip angles (Figures 33-34), Mz-Fx (Figure 37) | an `sx` path per slip angle, plotted as `(Fy, Fx)` or `(Fx, Mz)` |
-//! | dashed lines through the loss-of-adhesion points (Figures 29, 31, 35) | [`adhesion_loss_points`] (`xi_a` reaches 0), [`complete_adhesion_limits`] (the mode leaves complete adhesion), both by [`bisect`] |
+//! | dashed lines through the loss-of-adhesion points (Figures 29, 31, 35) | [`Switch::points`]: [`Switch::Adhesion`] (`xi_a` reaches 0), [`Switch::CompleteAdhesion`] (the mode leaves complete adhesion), both by [`bisect`] |
 //! | contact-patch pictures (Figures 8-12, 14, 21) | [`patch_grid`], [`patch_at`], [`patch_breaks`]; [`integrate_patch`] closes the loop to the forces |
 //!
 //! Every function is generic over [`TractionModel`] (also `dyn TractionModel` and
@@ -311,7 +311,7 @@ const MAX_BISECTIONS: u32 = 200;
 /// no wider than `tol` (absolute, in the swept variable; with `tol <= 0` until the ends
 /// are adjacent floating-point numbers), at most 200 times, and the end with the same
 /// property value as `lo` is returned. With several switches between `lo` and `hi`, one of them is found; use
-/// [`boundaries`] to scan a path first.
+/// [`Switch::points`] to scan a path first.
 ///
 /// # Errors
 /// The first evaluation error.
@@ -350,27 +350,9 @@ where
     Ok(Some(a))
 }
 
-/// Default bisection tolerance of [`boundaries`] in the swept variable (`sx` [-] or
+/// Default bisection tolerance of [`Switch::points`] in the swept variable (`sx` [-] or
 /// `alpha` \[rad\]): far below anything a plot or a table resolves.
 pub const BOUNDARY_TOL: f64 = 1e-12;
-
-/// Every switch of `inside` along `path`: [`switches`] on the path's grid with
-/// [`BOUNDARY_TOL`].
-///
-/// # Errors
-/// As [`switches`].
-pub fn boundaries<M, F>(
-    model: &M,
-    path: &SlipPath,
-    inside: F,
-    out: &mut [f64],
-) -> Result<usize, BatchError>
-where
-    M: TractionModel + ?Sized,
-    F: Fn(&Traction) -> bool,
-{
-    switches(model, &path.line, &path.values, BOUNDARY_TOL, inside, out)
-}
 
 /// Every switch of `inside` along `line` sampled at `values`: the values are scanned in
 /// order and each pair of neighbours with different property values is bisected
@@ -429,15 +411,19 @@ where
 }
 
 /// The property a switch search looks for along a path (the report's dashed lines and
-/// the limits of complete adhesion).
+/// the limits of complete adhesion); [`Switch::points`] finds its switches.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Switch {
-    /// An adhesion region exists (`xi_a / L > 0`): its switches are the loss-of-adhesion
-    /// points ([`adhesion_loss_points`]).
+    /// An adhesion region exists (`xi_a / L > 0`). Its switches are the loss-of-adhesion
+    /// points, where the adhesion region vanishes or reappears, the points the report's
+    /// dashed lines connect in the Goodyear and Sakai plots (report p. 92). With uniform
+    /// pressure (HSRI-NBS-I, II) this happens only at lock or 90 deg (Appendix III); with
+    /// parabolic pressure at the bounds of eq. (III-14)-(III-17).
     Adhesion,
-    /// The whole contact adheres ([`TractionMode::CompleteAdhesion`]): its switches
-    /// are [`complete_adhesion_limits`].
+    /// The whole contact adheres ([`TractionMode::CompleteAdhesion`], `xi_a` reaches
+    /// `L`). With parabolic pressure complete adhesion exists only without slip
+    /// (statement 5), so the switch is at zero slip.
     CompleteAdhesion,
 }
 
@@ -450,37 +436,22 @@ impl Switch {
             Switch::CompleteAdhesion => t.mode == TractionMode::CompleteAdhesion,
         }
     }
-}
 
-/// The loss-of-adhesion points along `path`: where the adhesion region vanishes or
-/// reappears (`xi_a / L` reaches 0), the points the report's dashed lines connect in the
-/// Goodyear and Sakai plots (report p. 92). With uniform pressure (HSRI-NBS-I, II) this
-/// happens only at lock or 90 deg (Appendix III); with parabolic pressure at the
-/// bounds of eq. (III-14)-(III-17). See [`boundaries`] for `out` and the result.
-///
-/// # Errors
-/// As [`boundaries`].
-pub fn adhesion_loss_points<M: TractionModel + ?Sized>(
-    model: &M,
-    path: &SlipPath,
-    out: &mut [f64],
-) -> Result<usize, BatchError> {
-    boundaries(model, path, |t| Switch::Adhesion.holds(t), out)
-}
-
-/// Where the contact leaves (or enters) complete adhesion along `path`: the mode
-/// switches to or from [`TractionMode::CompleteAdhesion`] (`xi_a` reaches `L`). With
-/// parabolic pressure complete adhesion exists only without slip (statement 5), so the
-/// switch is at zero slip. See [`boundaries`] for `out` and the result.
-///
-/// # Errors
-/// As [`boundaries`].
-pub fn complete_adhesion_limits<M: TractionModel + ?Sized>(
-    model: &M,
-    path: &SlipPath,
-    out: &mut [f64],
-) -> Result<usize, BatchError> {
-    boundaries(model, path, |t| Switch::CompleteAdhesion.holds(t), out)
+    /// Where the property switches along `path` for `model`: [`switches`] of
+    /// [`holds`](Self::holds) on the path's grid with [`BOUNDARY_TOL`] (see there for
+    /// `out` and the result).
+    ///
+    /// # Errors
+    /// As [`switches`].
+    pub fn points<M: TractionModel + ?Sized>(
+        self,
+        model: &M,
+        path: &SlipPath,
+        out: &mut [f64],
+    ) -> Result<usize, BatchError> {
+        let inside = |t: &Traction| self.holds(t);
+        switches(model, &path.line, &path.values, BOUNDARY_TOL, inside, out)
+    }
 }
 
 /// The contact-patch fields of `model` at `op` on `out.len()` evenly spaced points
@@ -689,7 +660,9 @@ mod tests {
         let m = HsriNbs1::new(tire);
         let path = SlipLine::straight_ahead(1000.0, 25.0).path(Grid::linspace(-0.5, 1.0, 31));
         let mut found = [0.0; 4];
-        let n = complete_adhesion_limits(&m, &path, &mut found).unwrap();
+        let n = Switch::CompleteAdhesion
+            .points(&m, &path, &mut found)
+            .unwrap();
         assert_eq!(n, 2, "{found:?}");
         // Driving side: the same balance with |sx|; mu depends on the sliding speed
         // V |sx|, so solve mu(sx) Fz (1-sx) = 2 Cs |sx| by a fixed-point iteration.
@@ -704,13 +677,16 @@ mod tests {
         let (driving, braking) = (-solve(-1.0), solve(1.0));
         assert!((found[0] - driving).abs() < 1e-10, "{found:?} {driving}");
         assert!((found[1] - braking).abs() < 1e-10, "{found:?} {braking}");
-        let n = adhesion_loss_points(&m, &path, &mut found).unwrap();
+        let n = Switch::Adhesion.points(&m, &path, &mut found).unwrap();
         assert_eq!(n, 1);
         assert!(1.0 - found[0] <= 2.0 * BOUNDARY_TOL && found[0] < 1.0);
         // Nothing switches on a path without a switch; a full `out` stops the scan.
         let short = SlipLine::straight_ahead(1000.0, 25.0).path(Grid::linspace(0.0, 0.01, 5));
-        assert_eq!(adhesion_loss_points(&m, &short, &mut found), Ok(0));
-        assert_eq!(complete_adhesion_limits(&m, &path, &mut found[..1]), Ok(1));
+        assert_eq!(Switch::Adhesion.points(&m, &short, &mut found), Ok(0));
+        assert_eq!(
+            Switch::CompleteAdhesion.points(&m, &path, &mut found[..1]),
+            Ok(1)
+        );
         let line = SlipLine::straight_ahead(1000.0, 25.0);
         assert_eq!(
             bisect(&m, &line, 0.0, 0.01, 0.0, |t| t.fx < 0.0),
@@ -735,13 +711,13 @@ mod tests {
             n_models += 1;
             let mut found = [0.0; 4];
             let path = SlipLine::straight_ahead(fz, v).path(Grid::linspace(-0.5, 1.0, 31));
-            let n = adhesion_loss_points(&m, &path, &mut found).unwrap();
+            let n = Switch::Adhesion.points(&m, &path, &mut found).unwrap();
             assert_eq!(n, 2, "{}: {found:?}", m.name());
             assert!((found[0] + 3000.0 / 13_000.0).abs() < 1e-11, "{found:?}");
             assert!((found[1] - 3000.0 / 19_000.0).abs() < 1e-11, "{found:?}");
             let deg = Grid::linspace(0.0, 30f64.to_radians(), 16);
             let path = SlipLine::free_rolling(fz, v).path(deg);
-            assert_eq!(adhesion_loss_points(&m, &path, &mut found), Ok(1));
+            assert_eq!(Switch::Adhesion.points(&m, &path, &mut found), Ok(1));
             assert!((libm::tan(found[0]) - 0.375).abs() < 1e-11, "{found:?}");
         }
         assert!(n_models >= 1);

@@ -70,51 +70,36 @@ pub enum PressureError {
 
 impl fmt::Display for PressureError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use PressureError as E;
+        let what = match self {
+            E::InvalidParameter { .. } => "pressure distribution",
+            _ => "tabulated pressure",
+        };
+        write!(f, "{what}: ")?;
         match self {
-            PressureError::LengthMismatch { xi, q } => write!(
+            E::LengthMismatch { xi, q } => write!(f, "{xi} xi/L values but {q} pressure values"),
+            E::TooFewPoints(n) => write!(f, "{n} points given, at least 3 are needed"),
+            E::TooManyPoints(n) => write!(
                 f,
-                "tabulated pressure: {xi} xi/L values but {q} pressure values"
+                "{n} points given, at most {TABLE_CAPACITY} fit (resample the data)"
             ),
-            PressureError::TooFewPoints(n) => write!(
+            E::NonFinite { column, index } => write!(f, "{column}[{index}] is not finite"),
+            E::Negative { index, value } => write!(f, "q[{index}] = {value} is negative"),
+            E::StartNotZero(x) => write!(f, "xi/L must start at 0 (the contact entry), not {x}"),
+            E::EndNotOne(x) => write!(f, "xi/L must end at 1 (the contact exit), not {x}"),
+            E::NotIncreasing(i) => write!(
                 f,
-                "tabulated pressure: {n} points given, at least 3 are needed"
-            ),
-            PressureError::TooManyPoints(n) => write!(
-                f,
-                "tabulated pressure: {n} points given, at most {TABLE_CAPACITY} fit (resample the data)"
-            ),
-            PressureError::NonFinite { column, index } => write!(
-                f,
-                "tabulated pressure: {column}[{index}] is not finite"
-            ),
-            PressureError::Negative { index, value } => write!(
-                f,
-                "tabulated pressure: q[{index}] = {value} is negative"
-            ),
-            PressureError::StartNotZero(x) => write!(
-                f,
-                "tabulated pressure: xi/L must start at 0 (the contact entry), not {x}"
-            ),
-            PressureError::EndNotOne(x) => write!(
-                f,
-                "tabulated pressure: xi/L must end at 1 (the contact exit), not {x}"
-            ),
-            PressureError::NotIncreasing(i) => write!(
-                f,
-                "tabulated pressure: xi/L must be strictly increasing, but xi_over_l[{i}] <= xi_over_l[{}]",
+                "xi/L must be strictly increasing, but xi_over_l[{i}] <= xi_over_l[{}]",
                 i - 1
             ),
-            PressureError::ZeroLoad => f.write_str(
-                "tabulated pressure: every pressure value is zero (the distribution carries no load)",
-            ),
-            PressureError::InvalidParameter {
+            E::ZeroLoad => {
+                f.write_str("every pressure value is zero (the distribution carries no load)")
+            }
+            E::InvalidParameter {
                 name,
                 value,
                 requirement,
-            } => write!(
-                f,
-                "pressure distribution: {name} = {value} must be {requirement}"
-            ),
+            } => write!(f, "{name} = {value} must be {requirement}"),
         }
     }
 }

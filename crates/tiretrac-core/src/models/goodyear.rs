@@ -32,7 +32,7 @@ use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::operating::OperatingPoint;
 use crate::params::TireValues;
 use crate::pressure::Pressure;
-use crate::regions::{Adhesion, Carcass, Contact, Regions, Sliding};
+use crate::regions::{Adhesion, Carcass, Contact, Regions, Sliding, SlidingStress};
 use crate::scalar::Scalar;
 use crate::slip::Slip;
 
@@ -73,10 +73,7 @@ impl ContactModel for Pieces {
         let (tire, slip, pressure) = (at.tire, *at.slip, self.pressure);
         let limit = pressure.static_adhesion_limit(tire, at.fz, &slip);
         let sliding = Sliding {
-            tire,
-            pressure,
-            fz: at.fz,
-            friction: friction_of(tire, &slip),
+            stress: SlidingStress::new(tire, pressure, at.fz, friction_of(tire, &slip)),
             start: limit.fraction,
         };
         Contact {
@@ -167,34 +164,5 @@ impl Goodyear {
         Ok(tire.contact_length()
             * slip.sy_rolling
             * (ca * a * a * a / 6.0 + (ca - cs) * slip.sx_rolling * poly / 15.0))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::params::TireParams;
-    use crate::traction::TractionMode;
-
-    #[test]
-    fn full_sliding_before_lock_and_bounded_moment() {
-        let m = Goodyear::new(TireParams::fr70_14());
-        // Straight braking: adhesion vanishes at sx = 3 mu0 Fz/(Cs + 3 mu0 Fz) (III-14).
-        let before = m
-            .evaluate(&OperatingPoint::new(0.15, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!(before.mode, TractionMode::AdhesionSliding);
-        let after = m
-            .evaluate(&OperatingPoint::new(0.16, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!(after.mode, TractionMode::CompleteSliding);
-        assert!((after.fx + 1000.0).abs() < 1e-9);
-        let lock = m
-            .evaluate(&OperatingPoint::new(1.0, 0.2, 1000.0, 25.0))
-            .unwrap();
-        assert!(lock.mz.unwrap().is_finite());
-        assert!(m
-            .report_moment(&OperatingPoint::new(1.0, 0.2, 1000.0, 25.0))
-            .is_err());
     }
 }

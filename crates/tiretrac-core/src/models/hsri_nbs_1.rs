@@ -15,11 +15,10 @@
 
 use crate::friction::tire_friction;
 use crate::kernel::Given;
-use crate::model::{ClosedForm, ContactModel, TractionModel};
-use crate::operating::OperatingPoint;
+use crate::model::{ClosedForm, ContactModel, SpeedDependentFriction};
 use crate::params::TireValues;
 use crate::pressure::{AdhesionLimit, Pressure};
-use crate::regions::{Adhesion, Carcass, Contact, FrozenSliding, Regions};
+use crate::regions::{Adhesion, Contact, FrozenSliding, Regions};
 use crate::scalar::Scalar;
 
 /// The pieces of HSRI-NBS-I (the table above); [`HsriNbs1`] is the model for one tire.
@@ -28,13 +27,8 @@ pub struct Pieces;
 
 impl ContactModel for Pieces {
     const NAME: &'static str = "hsri_nbs_1";
-    /// No aligning moment is derived (report p. 26).
+    /// No aligning moment is derived (report p. 26), so no carcass term: a rigid wheel.
     const ALIGNING_MOMENT: bool = false;
-
-    /// Rigid wheel.
-    fn carcass<T: Scalar>(&self, _tire: &impl TireValues<T>) -> Carcass<T> {
-        Carcass::Rigid
-    }
 
     /// Adhesion up to the limit, then the sliding region with the displacement frozen at
     /// its adhesion-limit value (eq. 28-29).
@@ -74,53 +68,7 @@ pub type HsriNbs1 = ClosedForm<Pieces>;
 impl HsriNbs1 {
     /// Pressure distribution of this model.
     pub const PRESSURE: Pressure = Pressure::Uniform;
-
-    /// Friction coefficient at `op`: eq. (30) at the full-sliding speed.
-    #[must_use]
-    pub fn friction(&self, op: &OperatingPoint) -> f64 {
-        tire_friction(self.tire(), op.sliding_speed())
-    }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::params::TireParams;
-    use crate::traction::Traction;
-    use crate::traction::TractionMode;
-
-    #[test]
-    fn complete_adhesion_is_linear_and_lock_is_full_sliding() {
-        let m = HsriNbs1::new(TireParams::fr70_14());
-        let small = m
-            .evaluate(&OperatingPoint::new(0.01, 0.01, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!(small.mode, TractionMode::CompleteAdhesion);
-        assert!((small.fx + 16_000.0 * 0.01 / 0.99).abs() < 1e-9);
-        assert!((small.fy + 8_000.0 * libm::tan(0.01) / 0.99).abs() < 1e-9);
-        assert_eq!(small.mz, None);
-        // eq. (47)-(48): straight-ahead lock, Fx = -mu0 (1 - As V) Fz.
-        let lock = m
-            .evaluate(&OperatingPoint::new(1.0, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!(lock.mode, TractionMode::CompleteSliding);
-        assert!((lock.fx + 1000.0 * (1.0 - 0.0035 * 25.0)).abs() < 1e-9);
-        assert_eq!(lock.fy, 0.0);
-    }
-
-    #[test]
-    fn no_contact_and_zero_slip() {
-        let m = HsriNbs1::new(TireParams::fr70_14());
-        let off = m
-            .evaluate(&OperatingPoint::new(0.5, 0.1, 0.0, 25.0))
-            .unwrap();
-        assert_eq!(off, Traction::no_contact(false));
-        let free = m
-            .evaluate(&OperatingPoint::new(0.0, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!(
-            (free.fx, free.fy, free.mode),
-            (0.0, 0.0, TractionMode::CompleteAdhesion)
-        );
-    }
-}
+/// One coefficient from eq. (30), for the adhesion limit and in sliding.
+impl SpeedDependentFriction for Pieces {}

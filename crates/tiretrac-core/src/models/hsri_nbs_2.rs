@@ -25,10 +25,8 @@
 //! [`sliding_region`](crate::regions::sliding_region) plus [`carcass_moment`](crate::regions::carcass_moment).
 //! Derivation: `docs/derivations/02-hsri-nbs-2.md`.
 
-use crate::friction::tire_friction;
 use crate::kernel::Given;
-use crate::model::{ClosedForm, ContactModel, TractionModel};
-use crate::operating::OperatingPoint;
+use crate::model::{ClosedForm, ContactModel, SpeedDependentFriction};
 use crate::params::TireValues;
 use crate::pressure::Pressure;
 use crate::regions::transition::{adhesion_limit_stress, HsriContact};
@@ -74,36 +72,7 @@ pub type HsriNbs2 = ClosedForm<Pieces>;
 impl HsriNbs2 {
     /// Pressure distribution of this model.
     pub const PRESSURE: Pressure = Pressure::Uniform;
-
-    /// Dynamic friction coefficient at `op`: eq. (30) at the full-sliding speed
-    /// `Vs = Vc` (eq. 9).
-    #[must_use]
-    pub fn friction(&self, op: &OperatingPoint) -> f64 {
-        tire_friction(self.tire(), op.sliding_speed())
-    }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::params::TireParams;
-    use crate::traction::TractionMode;
-
-    #[test]
-    fn lock_and_free_rolling() {
-        let m = HsriNbs2::new(TireParams::fr70_14());
-        // eq. (69): locked wheel, Fx = -mu Fz cos theta with mu = mu0 (1 - As V).
-        let lock = m
-            .evaluate(&OperatingPoint::new(1.0, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!(lock.mode, TractionMode::CompleteSliding);
-        assert!((lock.fx + 1000.0 * (1.0 - 0.0035 * 25.0)).abs() < 1e-9);
-        assert_eq!(lock.fy, 0.0);
-        let free = m
-            .evaluate(&OperatingPoint::new(0.0, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!((free.fx, free.fy), (0.0, 0.0));
-        assert_eq!(free.mode, TractionMode::CompleteAdhesion);
-        assert_eq!(free.mz, Some(0.0));
-    }
-}
+/// The sliding friction of eq. (30) (static `mu0` up to the adhesion limit).
+impl SpeedDependentFriction for Pieces {}

@@ -19,14 +19,12 @@
 //! (Appendix II). Complete adhesion only without slip; complete sliding (`xi_a = xi_s = 0`)
 //! before lock. Derivation and the rejected candidates: `docs/derivations/05-hsri-nbs-3.md`.
 
-use crate::friction::tire_friction;
 use crate::kernel::Given;
-use crate::model::{ClosedForm, ContactModel, TractionModel};
-use crate::operating::OperatingPoint;
+use crate::model::{ClosedForm, ContactModel, SpeedDependentFriction};
 use crate::params::TireValues;
 use crate::pressure::Pressure;
 use crate::regions::transition::{adhesion_limit_stress, HsriContact};
-use crate::regions::{Contact, ParabolicTransition, Regions};
+use crate::regions::{Contact, ParabolicTransition, Regions, SlidingStress};
 use crate::scalar::Scalar;
 
 /// The pieces of HSRI-NBS-III (the table above); [`HsriNbs3`] is the model for one tire
@@ -50,10 +48,7 @@ impl ContactModel for Pieces {
         // Reconstructed eq. (120)-(123): parabola through (u_a, v_a), (u_s, v_s)(xi_s)
         // and 0 at the exit.
         let transition = ParabolicTransition {
-            tire,
-            pressure,
-            fz,
-            friction: c.friction,
+            stress: SlidingStress::new(tire, pressure, fz, c.friction),
             q_start: adhesion_limit_stress(&c.slip, c.limit),
             start: c.limit.fraction,
             end: c.transition_limit,
@@ -68,32 +63,7 @@ pub type HsriNbs3 = ClosedForm<Pieces>;
 impl HsriNbs3 {
     /// Pressure distribution of this model.
     pub const PRESSURE: Pressure = Pressure::Parabolic;
-
-    /// Dynamic friction coefficient at `op`: eq. (30) at the full-sliding speed
-    /// `Vs = V cos(alpha) sqrt(sx^2 + sy^2)` (Appendix II).
-    #[must_use]
-    pub fn friction(&self, op: &OperatingPoint) -> f64 {
-        tire_friction(self.tire(), op.sliding_speed())
-    }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::params::TireParams;
-    use crate::traction::TractionMode;
-
-    #[test]
-    fn complete_adhesion_only_without_slip() {
-        let m = HsriNbs3::new(TireParams::fr70_14());
-        let free = m
-            .evaluate(&OperatingPoint::new(0.0, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!(free.mode, TractionMode::CompleteAdhesion);
-        assert_eq!((free.fx, free.fy, free.mz), (0.0, 0.0, Some(0.0)));
-        let small = m
-            .evaluate(&OperatingPoint::new(1e-6, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert_eq!(small.mode, TractionMode::AdhesionTransitionSliding);
-    }
-}
+/// The sliding friction of eq. (30) (static `mu0` up to the adhesion limit).
+impl SpeedDependentFriction for Pieces {}

@@ -32,7 +32,9 @@ use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::operating::OperatingPoint;
 use crate::params::TireValues;
 use crate::pressure::Pressure;
-use crate::regions::{tread_stiffness, Carcass, Contact, LinearRegion, Regions, RelaxingSliding};
+use crate::regions::{
+    tread_stiffness, Carcass, Contact, LinearRegion, Regions, RelaxingSliding, SlidingStress,
+};
 use crate::scalar::Scalar;
 use crate::slip::Slip;
 
@@ -76,10 +78,7 @@ impl ContactModel for Pieces {
             end: a,
         };
         let sliding = RelaxingSliding {
-            tire,
-            pressure: Sakai::PRESSURE,
-            fz: at.fz,
-            friction: friction_of(tire, slip),
+            stress: SlidingStress::new(tire, Sakai::PRESSURE, at.fz, friction_of(tire, slip)),
             start: a,
             start_displacement: (T::cst(0.0), a * l * slip.sy),
         };
@@ -182,36 +181,5 @@ impl Sakai {
             dqx: qx2 - qx1,
             dqy: qy2 - qy1,
         })
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::params::TireParams;
-    use crate::traction::TractionMode;
-
-    #[test]
-    fn full_sliding_is_the_orthotropic_friction() {
-        let m = Sakai::new(TireParams::fr70_14());
-        let op = OperatingPoint::new(0.5, 0.3, 1000.0, 25.0);
-        let t = m.evaluate(&op).unwrap();
-        assert_eq!(t.mode, TractionMode::CompleteSliding);
-        let s = libm::hypot(0.5, libm::tan(0.3));
-        assert!((t.fx + 900.0 * 0.5 / s).abs() < 1e-9);
-        assert!((t.fy + 900.0 * libm::tan(0.3) / s).abs() < 1e-9);
-        // Symmetric pressure, v = 0: only the carcass term remains.
-        assert!((t.mz.unwrap() + t.fx * t.fy / 500.0).abs() < 1e-9);
-    }
-
-    #[test]
-    fn no_discontinuity_straight_ahead_with_mu_x_equal_mu0() {
-        let mut d = *TireParams::fr70_14().data();
-        d.sliding_friction_x = d.static_friction;
-        let m = Sakai::new(TireParams::new(d).unwrap());
-        let j = m
-            .discontinuity(&OperatingPoint::new(0.05, 0.0, 1000.0, 25.0))
-            .unwrap();
-        assert!(j.du.abs() < 1e-15 && j.dv == 0.0 && j.dqx.abs() < 1e-9);
     }
 }

@@ -40,21 +40,20 @@ impl<T: Scalar> TreadPoint<T> {
     }
 }
 
-/// One region of the contact length as a value: where it lies, its field and the
-/// closed form of that field's integrals (`Fx = -int w qx`, `Fy = -int w qy`, the tread
-/// part of eq. 25). Every implementation is tested against quadrature of its own field.
-/// `T` is the kernels' number type ([`Scalar`]).
+/// One region of the contact length as a value: its kind, its field and the closed form
+/// of that field's integrals (`Fx = -int w qx`, `Fy = -int w qy`, the tread part of
+/// eq. 25). Where it lies follows from its kind and the contact's limits `a = xi_a/L`,
+/// `s = xi_s/L`: adhesion `0..a`, transition `a..s`, sliding `s..1`. Every implementation
+/// is tested against quadrature of its own field. `T` is the kernels' number type
+/// ([`Scalar`]).
 pub trait RegionValue<T: Scalar = f64> {
-    /// Which kind of region it is (for the patch pictures).
+    /// Which kind of region it is (where it lies, and the patch pictures).
     const REGION: Region;
 
-    /// `(start, end)` as fractions of the contact length; empty when `end <= start`.
-    fn span(&self) -> (T, T);
-
-    /// The closed-form integrals over the span (zero for an empty region).
+    /// The closed-form integrals over the region (zero for an empty region).
     fn integral(&self) -> RegionForces<T>;
 
-    /// The field at `xi` \[length\] (meaningful inside the span).
+    /// The field at `xi` \[length\] (meaningful inside the region).
     fn field(&self, xi: T) -> TreadPoint<T>;
 }
 
@@ -67,16 +66,8 @@ pub trait Regions<T: Scalar = f64> {
     /// The sum of the integrals of the regions of kind `kind` (zero without one).
     fn integral_of(&self, kind: Region) -> RegionForces<T>;
 
-    /// The kind and field of the region that holds `xi` on a contact of length `l`:
-    /// the first non-empty one whose span ends after `xi` (`xi < end L`), else (at the
-    /// exit) the last non-empty one.
-    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>);
-}
-
-/// Whether `span` is non-empty and ends after `xi` (contact length `l`).
-#[inline(always)]
-fn holds<T: Scalar>(span: (T, T), l: T, xi: T) -> bool {
-    span.0.re() < span.1.re() && xi.re() < (span.1 * l).re()
+    /// The field at `xi` of the (first) region of kind `kind`, else of the last region.
+    fn field_of(&self, kind: Region, xi: T) -> TreadPoint<T>;
 }
 
 /// `region`'s integral if it is of kind `kind`, else zero.
@@ -86,12 +77,6 @@ fn integral_if<T: Scalar, R: RegionValue<T>>(region: &R, kind: Region) -> Region
     } else {
         RegionForces::zero()
     }
-}
-
-/// Whether `span` is non-empty.
-#[inline(always)]
-fn non_empty<T: Scalar>(span: (T, T)) -> bool {
-    span.0.re() < span.1.re()
 }
 
 impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>> Regions<T> for (A, B) {
@@ -104,11 +89,11 @@ impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>> Regions<T> for (A, B) {
         integral_if(&self.0, kind) + integral_if(&self.1, kind)
     }
 
-    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>) {
-        if holds(self.0.span(), l, xi) || !non_empty(self.1.span()) {
-            (A::REGION, self.0.field(xi))
+    fn field_of(&self, kind: Region, xi: T) -> TreadPoint<T> {
+        if A::REGION == kind {
+            self.0.field(xi)
         } else {
-            (B::REGION, self.1.field(xi))
+            self.1.field(xi)
         }
     }
 }
@@ -123,14 +108,13 @@ impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>, C: RegionValue<T>> Regions
         integral_if(&self.0, kind) + integral_if(&self.1, kind) + integral_if(&self.2, kind)
     }
 
-    fn locate(&self, l: T, xi: T) -> (Region, TreadPoint<T>) {
-        let (a, b, c) = (self.0.span(), self.1.span(), self.2.span());
-        if holds(a, l, xi) || !(non_empty(b) || non_empty(c)) {
-            (A::REGION, self.0.field(xi))
-        } else if holds(b, l, xi) || !non_empty(c) {
-            (B::REGION, self.1.field(xi))
+    fn field_of(&self, kind: Region, xi: T) -> TreadPoint<T> {
+        if A::REGION == kind {
+            self.0.field(xi)
+        } else if B::REGION == kind {
+            self.1.field(xi)
         } else {
-            (C::REGION, self.2.field(xi))
+            self.2.field(xi)
         }
     }
 }
@@ -219,12 +203,31 @@ impl<T: Scalar, R: Regions<T>> Contact<R, T> {
     }
 }
 
+impl<R> Contact<R> {
+    /// The kind of region that holds `xi` on a contact of length `l`: the first non-empty
+    /// one of adhesion `0..a`, transition `a..s` and sliding `s..1` that ends after `xi`,
+    /// else (at the exit) the last non-empty one.
+    #[must_use]
+    pub fn region_at(&self, xi: f64, l: f64) -> Region {
+        let (a, s) = (self.adhesion_limit.fraction, self.transition_limit);
+        let (transition, sliding) = (a < s, s < 1.0);
+        if (0.0 < a && xi < a * l) || !(transition || sliding) {
+            Region::Adhesion
+        } else if (transition && xi < s * l) || !sliding {
+            Region::Transition
+        } else {
+            Region::Sliding
+        }
+    }
+}
+
 impl<R: Regions> Contact<R> {
     /// The fields at `xi` \[length\], `0 <= xi <= L`, at load `fz` on a contact of length
     /// `l`: the pressure and the field of the region that holds `xi`.
     #[must_use]
     pub fn patch_point(&self, xi: f64, fz: f64, l: f64) -> PatchPoint {
-        let (region, p) = self.regions.locate(l, xi);
+        let region = self.region_at(xi, l);
+        let p = self.regions.field_of(region, xi);
         PatchPoint {
             xi,
             pressure: self.pressure.line_load(fz, l, xi),
@@ -244,16 +247,21 @@ mod tests {
     use crate::quadrature::integrate;
     use crate::regions::{
         Adhesion, FrozenSliding, LinearRegion, LinearTransition, ParabolicTransition,
-        RelaxingSliding, Sliding,
+        RelaxingSliding, Sliding, SlidingStress,
     };
     use crate::slip::Slip;
 
     /// Quadrature of a region value's own field over its span equals its closed-form
     /// integral (the same identity the pure region functions are tested for, here for
     /// the values the models build).
-    fn field_equals_integral<R: RegionValue>(r: &R, tire: &TireParams, fz: f64, what: &str) {
+    fn field_equals_integral<R: RegionValue>(
+        r: &R,
+        (t0, t1): (f64, f64),
+        tire: &TireParams,
+        fz: f64,
+        what: &str,
+    ) {
         let l = tire.contact_length();
-        let (t0, t1) = r.span();
         let (x0, x1) = (t0 * l, t1 * l);
         let tol = 1e-13 * fz;
         let fx = -integrate(|x| r.field(x).qx, x0, x1, &[], tol);
@@ -285,9 +293,17 @@ mod tests {
                 let limit = p.adhesion_limit(0.9, fz, tire.contact_length(), slip.slip_modulus);
                 let what = |r: &str| format!("{r} {p:?} {sx} {deg}");
                 let tire = &tire;
-                field_equals_integral(&Adhesion { tire, slip, limit }, tire, fz, &what("adh"));
+                let a0 = limit.fraction;
+                field_equals_integral(
+                    &Adhesion { tire, slip, limit },
+                    (0.0, a0),
+                    tire,
+                    fz,
+                    &what("adh"),
+                );
                 field_equals_integral(
                     &FrozenSliding { tire, slip, limit },
+                    (a0, 1.0),
                     tire,
                     fz,
                     &what("frozen"),
@@ -296,15 +312,10 @@ mod tests {
                     0.8 * slip.sliding_direction.0,
                     0.8 * slip.sliding_direction.1,
                 );
+                let stress = SlidingStress::new(tire, p, fz, m);
                 let (a, s) = (limit.fraction.min(0.6), 0.8);
-                let sliding = Sliding {
-                    tire,
-                    pressure: p,
-                    fz,
-                    friction: m,
-                    start: s,
-                };
-                field_equals_integral(&sliding, tire, fz, &what("sliding"));
+                let sliding = Sliding { stress, start: s };
+                field_equals_integral(&sliding, (s, 1.0), tire, fz, &what("sliding"));
                 let q_start = (limit.stress * 0.7, limit.stress * 0.3);
                 let linear = LinearTransition {
                     tire,
@@ -313,33 +324,29 @@ mod tests {
                     q_start,
                     q_end: (40.0, -20.0),
                 };
-                field_equals_integral(&linear, tire, fz, &what("linear transition"));
+                field_equals_integral(&linear, (a, s), tire, fz, &what("linear transition"));
                 let parabolic = ParabolicTransition {
-                    tire,
-                    pressure: p,
-                    fz,
-                    friction: m,
+                    stress,
                     q_start,
                     start: a,
                     end: s,
                 };
-                field_equals_integral(&parabolic, tire, fz, &what("parabolic transition"));
+                let name = what("parabolic transition");
+                field_equals_integral(&parabolic, (a, s), tire, fz, &name);
                 let prescribed = LinearRegion {
                     tire,
                     stress_gradient: (2.0 * 16_000.0 * slip.sx_rolling, 900.0),
                     displacement_gradient: (0.0, slip.sy),
                     end: a,
                 };
-                field_equals_integral(&prescribed, tire, fz, &what("linear region"));
+                field_equals_integral(&prescribed, (0.0, a), tire, fz, &what("linear region"));
                 let relaxing = RelaxingSliding {
-                    tire,
-                    pressure: p,
-                    fz,
-                    friction: m,
+                    stress,
                     start: a,
                     start_displacement: (0.01, 0.05),
                 };
-                field_equals_integral(&relaxing, tire, fz, &what("relaxing sliding"));
+                let name = what("relaxing sliding");
+                field_equals_integral(&relaxing, (a, 1.0), tire, fz, &name);
             }
         }
     }
@@ -348,27 +355,24 @@ mod tests {
     fn the_region_that_holds_xi() {
         let tire = TireParams::fr70_14();
         let l = tire.contact_length();
-        let sliding = |start| Sliding {
-            tire: &tire,
+        let contact = |a: f64, s: f64| Contact {
+            regions: (),
             pressure: Pressure::Uniform,
-            fz: 1000.0,
-            friction: (0.5, 0.5),
-            start,
+            adhesion_limit: AdhesionLimit {
+                fraction: a,
+                stress: 1.0,
+            },
+            transition_limit: s,
         };
-        let lin = |start, end| LinearTransition {
-            tire: &tire,
-            start,
-            end,
-            q_start: (1.0, 1.0),
-            q_end: (2.0, 2.0),
-        };
-        let regions = (lin(0.0, 0.3), lin(0.3, 0.3), sliding(0.3));
-        assert_eq!(regions.locate(l, 0.1 * l).0, Region::Transition);
-        assert_eq!(regions.locate(l, 0.5 * l).0, Region::Sliding);
-        assert_eq!(regions.locate(l, l).0, Region::Sliding);
+        // No adhesion, transition to 0.3, then sliding.
+        let c = contact(0.0, 0.3);
+        assert_eq!(c.region_at(0.1 * l, l), Region::Transition);
+        assert_eq!(c.region_at(0.5 * l, l), Region::Sliding);
+        assert_eq!(c.region_at(l, l), Region::Sliding);
         // A region running to the exit holds the exit.
-        let regions = (lin(0.0, 1.0), sliding(1.0));
-        assert_eq!(regions.locate(l, l).0, Region::Transition);
+        assert_eq!(contact(0.0, 1.0).region_at(l, l), Region::Transition);
+        assert_eq!(contact(1.0, 1.0).region_at(l, l), Region::Adhesion);
+        assert_eq!(contact(0.4, 0.4).region_at(0.4 * l, l), Region::Sliding);
         assert_eq!(Carcass::Rigid.moment(1e200, 1e200), 0.0);
     }
 }

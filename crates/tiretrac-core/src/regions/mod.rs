@@ -186,28 +186,21 @@ pub fn frozen_sliding_region<T: Scalar>(
     }
 }
 
-/// Fully developed sliding region `xi_0 <= xi <= L` with a sliding stress proportional
-/// to the pressure along a fixed direction: `w q = (Fz/L) p(xi/L) (m_x, m_y)`, and the
-/// elastic tread displacement that stress produces, `u = w qx/(w kx)`, `v = w qy/(w ky)`.
-///
-/// The "friction vector" `m` is the model's choice: HSRI-NBS-II/III
-/// `mu (cos theta, sin theta)` (opposing the sliding velocity, eq. 52); Goodyear
-/// `mu0 e` (opposing the slip-modulus vector, eq. 82); Sakai `(mu_x cos theta,
-/// mu_y sin theta)` (orthotropic). With `t0 = xi_0 / L`, `P0`, `P1`, `Q` the
-/// [`Pressure`] integrals `int p`, `int t p`, `int p^2`:
+/// Fully developed sliding region `xi_0 <= xi <= L` under the [`SlidingStress`]
+/// `w q = (Fz/L) p(xi/L) (m_x, m_y)`, with the elastic tread displacement that stress
+/// produces, `u = w qx/(w kx)`, `v = w qy/(w ky)`. With `t0 = xi_0 / L`, `P0`, `P1`, `Q`
+/// the [`Pressure`] integrals `int p`, `int t p`, `int p^2`:
 ///
 /// - `Fxs = -Fz m_x (1 - P0(t0))`, `Fys = -Fz m_y (1 - P0(t0))`,
 /// - `Mzs = -Fz m_y L [(1 - P0(t0))/2 - (P1(1) - P1(t0))]
 ///          + (Fz^2/L) m_x m_y (1/(w kx) - 1/(w ky)) (Q(1) - Q(t0))`.
 #[inline(always)]
 #[must_use]
-pub fn sliding_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    pressure: Pressure,
-    fz: T,
-    friction: (T, T),
+pub fn sliding_region<T: Scalar, P: TireValues<T>>(
+    stress: &SlidingStress<'_, T, P>,
     start: T,
 ) -> RegionForces<T> {
+    let (tire, pressure, fz, friction) = (stress.tire, stress.pressure, stress.fz, stress.friction);
     if start.re() >= 1.0 {
         return RegionForces::zero();
     }
@@ -240,11 +233,6 @@ pub struct Adhesion<'a, T = f64, P = TireParams> {
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Adhesion<'_, T, P> {
     const REGION: Region = Region::Adhesion;
-
-    #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (T::cst(0.0), self.limit.fraction)
-    }
 
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
@@ -280,11 +268,6 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for FrozenSliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (self.limit.fraction, T::cst(1.0))
-    }
-
-    #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
         frozen_sliding_region(self.tire, &self.slip, self.limit)
     }
@@ -296,19 +279,57 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for FrozenSliding<'_, T, P> {
     }
 }
 
-/// The fully developed sliding region `xi_0 <= xi <= L` as a value: sliding stress
-/// `(Fz/L) p(xi/L) m` along the friction vector `m`, elastic tread displacement;
-/// integral [`sliding_region`].
+/// The fully developed sliding stress of a contact: proportional to the pressure along a
+/// fixed "friction vector" `m`, `w q = (Fz/L) p(xi/L) (m_x, m_y)`.
+///
+/// `m` is the model's choice: HSRI-NBS-II/III `mu (cos theta, sin theta)` (opposing the
+/// sliding velocity, eq. 52); Goodyear `mu0 e` (opposing the slip-modulus vector,
+/// eq. 82); Sakai `(mu_x cos theta, mu_y sin theta)` (orthotropic). The regions that
+/// carry it ([`Sliding`], [`ParabolicTransition`], [`RelaxingSliding`]) hold it as one
+/// value.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sliding<'a, T = f64, P = TireParams> {
+pub struct SlidingStress<'a, T = f64, P = TireParams> {
     /// The tire.
     pub tire: &'a P,
+    /// The friction vector `m`.
+    pub friction: (T, T),
     /// The pressure distribution.
     pub pressure: Pressure,
     /// `Fz` \[force\].
     pub fz: T,
-    /// The friction vector `m` (see [`sliding_region`]).
-    pub friction: (T, T),
+}
+
+impl<'a, T: Scalar, P: TireValues<T>> SlidingStress<'a, T, P> {
+    /// The sliding stress along `friction` on `tire` under `pressure` and load `fz`.
+    #[inline(always)]
+    #[must_use]
+    pub const fn new(tire: &'a P, pressure: Pressure, fz: T, friction: (T, T)) -> Self {
+        Self {
+            tire,
+            friction,
+            pressure,
+            fz,
+        }
+    }
+
+    /// The line load `w q` at `xi` \[length\] [force/length].
+    #[inline(always)]
+    #[must_use]
+    pub fn at(&self, xi: T) -> (T, T) {
+        let n = self
+            .pressure
+            .line_load(self.fz, self.tire.contact_length(), xi);
+        let (mx, my) = self.friction;
+        (n * mx, n * my)
+    }
+}
+
+/// The fully developed sliding region `xi_0 <= xi <= L` as a value: the sliding stress,
+/// elastic tread displacement; integral [`sliding_region`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sliding<'a, T = f64, P = TireParams> {
+    /// The sliding stress.
+    pub stress: SlidingStress<'a, T, P>,
     /// `xi_0 / L`.
     pub start: T,
 }
@@ -317,21 +338,12 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (self.start, T::cst(1.0))
-    }
-
-    #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
-        sliding_region(self.tire, self.pressure, self.fz, self.friction, self.start)
+        sliding_region(&self.stress, self.start)
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
-        let n = self
-            .pressure
-            .line_load(self.fz, self.tire.contact_length(), xi);
-        let (mx, my) = self.friction;
-        TreadPoint::elastic((n * mx, n * my), tread_stiffness(self.tire))
+        TreadPoint::elastic(self.stress.at(xi), tread_stiffness(self.stress.tire))
     }
 }
 
@@ -406,7 +418,7 @@ mod tests {
         let fz = 1000.0;
         for p in [Pressure::Uniform, Pressure::Parabolic] {
             for &(m, t0) in &[((0.5, 0.7), 0.0), ((0.9, -0.1), 0.3), ((-0.2, 0.6), 0.85)] {
-                let r = sliding_region(&tire, p, fz, m, t0);
+                let r = sliding_region(&SlidingStress::new(&tire, p, fz, m), t0);
                 let q = |xi: f64| {
                     let n = p.line_load(fz, l, xi);
                     let (qx, qy) = (n * m.0, n * m.1);
@@ -459,7 +471,8 @@ mod tests {
         let lim = Pressure::Uniform.adhesion_limit(1.0, 1.0, d.contact_length, slip.slip_modulus);
         assert_eq!(adhesion_region(&tire, &slip, lim).mz, 0.0);
         // A zero friction component in the sliding region, the same tire.
-        let r = sliding_region(&tire, Pressure::Parabolic, 1e100, (1e100, 0.0), 0.0);
+        let stress = SlidingStress::new(&tire, Pressure::Parabolic, 1e100, (1e100, 0.0));
+        let r = sliding_region(&stress, 0.0);
         assert!(r.mz.is_finite(), "{r:?}");
         // Rigid carcass (1/Kx - 1/Ky = 0) with forces whose product overflows.
         assert_eq!(

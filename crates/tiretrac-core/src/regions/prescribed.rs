@@ -15,10 +15,9 @@
 //! Both return the region's [`RegionForces`]: `Fx = -int w qx`, `Fy = -int w qy`,
 //! `Mz = -int [(L/2 - xi - u) w qy + v w qx] dxi` (the tread part of eq. 25).
 
-use super::{RegionForces, RegionValue, TreadPoint};
+use super::{RegionForces, RegionValue, SlidingStress, TreadPoint};
 use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
-use crate::pressure::Pressure;
 use crate::scalar::Scalar;
 
 /// Region `0 <= xi <= a L` with line loads `w q = (xi/L^2) (G_x, G_y)` and displacements
@@ -57,8 +56,9 @@ pub fn linear_region<T: Scalar>(
 }
 
 /// Sliding region `t0 = xi_0/L <= t <= 1` with line loads `w q = (Fz/L) p(t) (m_x, m_y)`
+/// (the [`SlidingStress`])
 /// and displacements decreasing linearly from `(u_0, v_0)` at `xi_0` to zero at the exit,
-/// `(u, v) = (u_0, v_0) (1 - t)/(1 - t0)`. With the [`Pressure`] integrals
+/// `(u, v) = (u_0, v_0) (1 - t)/(1 - t0)`. With the [`Pressure`](crate::Pressure) integrals
 /// `P0 = int p`, `P1 = int t p` over `t0..1`:
 ///
 /// - `Fx = -Fz m_x P0`, `Fy = -Fz m_y P0`,
@@ -68,14 +68,12 @@ pub fn linear_region<T: Scalar>(
 /// displacement profile; it stays bounded as `t0 -> 1`.
 #[inline]
 #[must_use]
-pub fn relaxing_sliding_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    pressure: Pressure,
-    fz: T,
-    friction: (T, T),
+pub fn relaxing_sliding_region<T: Scalar, P: TireValues<T>>(
+    stress: &SlidingStress<'_, T, P>,
     start: T,
     start_displacement: (T, T),
 ) -> RegionForces<T> {
+    let (tire, pressure, fz, friction) = (stress.tire, stress.pressure, stress.fz, stress.friction);
     if start.re() >= 1.0 {
         return RegionForces::zero();
     }
@@ -111,11 +109,6 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
     const REGION: Region = Region::Adhesion;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (T::cst(0.0), self.end)
-    }
-
-    #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
         linear_region(
             self.tire,
@@ -139,18 +132,12 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
     }
 }
 
-/// [`relaxing_sliding_region`] as a value (Sakai's sliding region, Figure 21): line
-/// loads `(Fz/L) p(t) m`, displacements decreasing linearly to zero at the exit.
+/// [`relaxing_sliding_region`] as a value (Sakai's sliding region, Figure 21): the
+/// sliding stress, displacements decreasing linearly to zero at the exit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RelaxingSliding<'a, T = f64, P = TireParams> {
-    /// The tire.
-    pub tire: &'a P,
-    /// The pressure distribution.
-    pub pressure: Pressure,
-    /// `Fz` \[force\].
-    pub fz: T,
-    /// The friction vector `m`.
-    pub friction: (T, T),
+    /// The sliding stress.
+    pub stress: SlidingStress<'a, T, P>,
     /// `xi_0 / L`.
     pub start: T,
     /// `(u_0, v_0)` at `xi_0` \[length\].
@@ -161,32 +148,18 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (self.start, T::cst(1.0))
-    }
-
-    #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
-        relaxing_sliding_region(
-            self.tire,
-            self.pressure,
-            self.fz,
-            self.friction,
-            self.start,
-            self.start_displacement,
-        )
+        relaxing_sliding_region(&self.stress, self.start, self.start_displacement)
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
-        let l = self.tire.contact_length();
-        let n = self.pressure.line_load(self.fz, l, xi);
-        let (mx, my) = self.friction;
-        let x0 = self.start * l;
+        let l = self.stress.tire.contact_length();
+        let (qx, qy) = self.stress.at(xi);
         let (u0, v0) = self.start_displacement;
-        let r = (l - xi) / (l - x0);
+        let r = (l - xi) / (l - self.start * l);
         TreadPoint {
-            qx: n * mx,
-            qy: n * my,
+            qx,
+            qy,
             u: u0 * r,
             v: v0 * r,
         }
@@ -196,6 +169,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::pressure::Pressure;
     use crate::quadrature::integrate;
 
     /// Closed forms vs adaptive quadrature of the same polynomial fields: exact up to
@@ -254,7 +228,7 @@ mod tests {
                 ((-0.2, 0.6), 0.85, (-0.05, 0.1)),
                 ((0.3, 0.3), 0.999_999, (0.0, 0.4)),
             ] {
-                let r = relaxing_sliding_region(&tire, p, fz, m, t0, d0);
+                let r = relaxing_sliding_region(&SlidingStress::new(&tire, p, fz, m), t0, d0);
                 let x0 = t0 * l;
                 let field = |xi: f64| {
                     let n = p.line_load(fz, l, xi);
@@ -284,7 +258,11 @@ mod tests {
             }
         }
         assert_eq!(
-            relaxing_sliding_region(&tire, Pressure::Parabolic, fz, (1.0, 1.0), 1.0, (1.0, 1.0)),
+            relaxing_sliding_region(
+                &SlidingStress::new(&tire, Pressure::Parabolic, fz, (1.0, 1.0)),
+                1.0,
+                (1.0, 1.0)
+            ),
             RegionForces::default()
         );
     }

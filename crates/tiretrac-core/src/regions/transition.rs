@@ -23,7 +23,8 @@ use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
 use crate::pressure::{AdhesionLimit, Pressure};
 use crate::regions::{
-    tread_stiffness, Adhesion, Contact, RegionForces, RegionValue, Sliding, TreadPoint,
+    tread_stiffness, Adhesion, Contact, RegionForces, RegionValue, Sliding, SlidingStress,
+    TreadPoint,
 };
 use crate::scalar::Scalar;
 use crate::slip::Slip;
@@ -98,10 +99,7 @@ impl<T: Scalar> HsriContact<T> {
                 },
                 transition,
                 Sliding {
-                    tire,
-                    pressure,
-                    fz,
-                    friction: self.friction,
+                    stress: SlidingStress::new(tire, pressure, fz, self.friction),
                     start: s,
                 },
             ),
@@ -223,11 +221,6 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> 
     const REGION: Region = Region::Transition;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (self.start, self.end)
-    }
-
-    #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
         linear_transition_region(self.tire, self.start, self.end, self.q_start, self.q_end)
     }
@@ -244,17 +237,12 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> 
 }
 
 /// HSRI-NBS-III's reconstructed transition region as a value: `q(t) = q_s(t) + d w(t)`
-/// (see [`parabolic_transition_region`], its integral), elastic displacements.
+/// with `q_s` the sliding stress (see [`parabolic_transition_region`], its integral),
+/// elastic displacements.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ParabolicTransition<'a, T = f64, P = TireParams> {
-    /// The tire.
-    pub tire: &'a P,
-    /// The pressure distribution.
-    pub pressure: Pressure,
-    /// `Fz` \[force\].
-    pub fz: T,
-    /// The sliding friction vector `m`.
-    pub friction: (T, T),
+    /// The sliding stress `q_s`.
+    pub stress: SlidingStress<'a, T, P>,
     /// Line load at the start (the adhesion-limit stress) \[force/length\].
     pub q_start: (T, T),
     /// `xi_a / L`.
@@ -267,36 +255,19 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, 
     const REGION: Region = Region::Transition;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (self.start, self.end)
-    }
-
-    #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
-        parabolic_transition_region(
-            self.tire,
-            self.pressure,
-            self.fz,
-            self.friction,
-            self.q_start,
-            self.start,
-            self.end,
-        )
+        parabolic_transition_region(&self.stress, self.q_start, self.start, self.end)
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
-        let l = self.tire.contact_length();
-        let (mx, my) = self.friction;
-        let n = self.pressure.line_load(self.fz, l, xi);
-        let n_start = self.pressure.line_load(self.fz, l, self.start * l);
+        let l = self.stress.tire.contact_length();
+        let (sx, sy) = self.stress.at(xi);
+        let (sx0, sy0) = self.stress.at(self.start * l);
         let w = exit_anchored_weight(self.start, self.end, xi / l);
         let (qx, qy) = self.q_start;
         TreadPoint::elastic(
-            (
-                n * mx + (qx - n_start * mx) * w,
-                n * my + (qy - n_start * my) * w,
-            ),
-            tread_stiffness(self.tire),
+            (sx + (qx - sx0) * w, sy + (qy - sy0) * w),
+            tread_stiffness(self.stress.tire),
         )
     }
 }
@@ -338,7 +309,7 @@ fn exit_anchored_integrals<T: Scalar>(pressure: Pressure, start: T, end: T) -> (
 /// parabola through the adhesion-limit displacement at `xi_a`, the fully-sliding
 /// displacement at `xi_s` and zero at the contact exit, where the pressure vanishes.
 ///
-/// With the sliding stress `q_s(t) = (Fz/L) p(t) m` (`m` the friction vector, as in
+/// With the sliding stress `q_s(t) = (Fz/L) p(t) m` (the [`SlidingStress`], as in
 /// [`sliding_region`](crate::regions::sliding_region)) and the mismatch
 /// `d = q_start - q_s(start)` at the adhesion limit, the stress is
 /// `q(t) = q_s(t) + d w(t)` with `w` the [`exit_anchored_weight`]: parabolic in `xi`
@@ -357,15 +328,13 @@ fn exit_anchored_integrals<T: Scalar>(pressure: Pressure, start: T, end: T) -> (
 /// `PW = W0`). Zero when `end <= start`.
 #[inline]
 #[must_use]
-pub fn parabolic_transition_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    pressure: Pressure,
-    fz: T,
-    friction: (T, T),
+pub fn parabolic_transition_region<T: Scalar, P: TireValues<T>>(
+    stress: &SlidingStress<'_, T, P>,
     q_start: (T, T),
     start: T,
     end: T,
 ) -> RegionForces<T> {
+    let (tire, pressure, fz, friction) = (stress.tire, stress.pressure, stress.fz, stress.friction);
     if end.re() <= start.re() {
         return RegionForces::zero();
     }
@@ -477,6 +446,12 @@ mod tests {
         );
     }
 
+    /// The FR70-14 tire, its contact length, its tread stiffness and the load 1000.
+    fn fr70() -> (TireParams, f64, (f64, f64), f64) {
+        let tire = TireParams::fr70_14();
+        (tire, tire.contact_length(), tread_stiffness(&tire), 1000.0)
+    }
+
     const SPANS: [(f64, f64); 6] = [
         (0.2, 0.7),
         (0.0, 0.4),
@@ -488,10 +463,7 @@ mod tests {
 
     #[test]
     fn linear_transition_matches_quadrature() {
-        let tire = TireParams::fr70_14();
-        let l = tire.contact_length();
-        let (kx, ky) = tread_stiffness(&tire);
-        let fz = 1000.0;
+        let (tire, l, (kx, ky), fz) = fr70();
         for (t1, t2) in SPANS {
             for (q1, q2) in [
                 ((90.0, 60.0), (120.0, 20.0)),
@@ -514,14 +486,16 @@ mod tests {
 
     #[test]
     fn parabolic_transition_matches_quadrature() {
-        let tire = TireParams::fr70_14();
-        let l = tire.contact_length();
-        let (kx, ky) = tread_stiffness(&tire);
-        let fz = 1000.0;
+        let (tire, l, (kx, ky), fz) = fr70();
         for p in [Pressure::Uniform, Pressure::Parabolic] {
             for (t1, t2) in SPANS {
                 for (m, q1) in [((0.5, 0.8), (70.0, 90.0)), ((-0.9, 0.1), (-40.0, -5.0))] {
-                    let r = parabolic_transition_region(&tire, p, fz, m, q1, t1, t2);
+                    let r = parabolic_transition_region(
+                        &SlidingStress::new(&tire, p, fz, m),
+                        q1,
+                        t1,
+                        t2,
+                    );
                     let q = |t: f64| {
                         let n = fz / l * p.shape(t);
                         let n1 = fz / l * p.shape(t1);
@@ -547,10 +521,8 @@ mod tests {
     fn transition_limit_is_the_triangle_construction() {
         // eq. (54): Lambda from the displacements at the adhesion and transition limits,
         // and the transition limit xi_s = Lambda xi_a (eq. 55-57), uniform pressure.
-        let tire = TireParams::fr70_14();
-        let l = tire.contact_length();
-        let (kx, ky) = tread_stiffness(&tire);
-        let (mu0, mu, fz) = (1.0, 0.95, 1000.0);
+        let (tire, l, (kx, ky), fz) = fr70();
+        let (mu0, mu) = (1.0, 0.95);
         for (sx, deg) in [(0.05, 2.0), (0.1, 8.0), (-0.2, 5.0), (0.3, -12.0)] {
             let op = OperatingPoint::new(sx, f64::to_radians(deg), fz, 25.0);
             let slip = Slip::new(&op, &tire);
