@@ -3,10 +3,14 @@
 //! - `scalar/<model>/<scenario>`: one `traction()` call through `AnyModel` for every model
 //!   of `MODEL_NAMES` (later models appear without code here), at one operating point of
 //!   each scenario the model has (every traction mode, lock, driving);
+//!   `scalar/<model>/mix` the same over a mix of points of every scenario in turn
+//!   (throughput in evaluations);
 //!   `scalar/<model>:concrete/...` the same through the concrete type (no dispatch);
 //!   `scalar/floor/...` the hand-written closed form.
-//! - `batch/<n>/<impl>`: `n` = 1e3 and 1e6 mixed points through the floor, the slice API
-//!   (concrete and `AnyModel`), `traction_into`, and the SIMD slice API.
+//! - `batch/<n>/<model>[:concrete|:generic_simd]/<kernel>`: `n` = 1e3 and 1e6 mixed points
+//!   through the slice API with every kernel the CPU runs (`Isa::available`: `scalar`,
+//!   `simd`, `avx2`, `avx512`), through `AnyModel` and the concrete types;
+//!   `batch/<n>/hsri_nbs_1:baselines/...` the floor and `traction_into`.
 //!
 //! Under `cargo test` (no `--bench`), criterion runs every benchmark once as a test.
 #![allow(missing_docs)]
@@ -17,10 +21,9 @@ use std::time::Duration;
 use tiretrac_benches::{cycle, scenario_points, Floor, Generic, Soa, SCENARIOS};
 use tiretrac_core::batch::EvaluateSlices;
 use tiretrac_core::batch::{Column, Inputs, OnInvalid, Outputs};
-use tiretrac_core::simd::EvaluateSimd;
 use tiretrac_core::{
-    AnyModel, HsriNbs1, HsriNbs2, HsriNbs3, OperatingPoint, TireParams, Traction, TractionModel,
-    MODEL_NAMES,
+    AnyModel, HsriNbs1, HsriNbs2, HsriNbs3, Isa, OperatingPoint, TireParams, Traction,
+    TractionModel, MODEL_NAMES,
 };
 
 fn tire() -> TireParams {
@@ -39,6 +42,27 @@ fn representative<M: TractionModel + ?Sized>(m: &M) -> Vec<(&'static str, Operat
         .collect()
 }
 
+/// Points per scenario in [`mix`].
+const MIX_PER_SCENARIO: usize = 8;
+
+/// `MIX_PER_SCENARIO` evenly spaced points of every scenario the model has (every
+/// traction mode, lock, driving), interleaved: one scenario after the other.
+fn mix<M: TractionModel + ?Sized>(m: &M) -> Vec<OperatingPoint> {
+    let per: Vec<Vec<OperatingPoint>> = SCENARIOS
+        .iter()
+        .filter(|s| s.name != "mixed")
+        .map(|s| {
+            let p = scenario_points(m, s);
+            let k = MIX_PER_SCENARIO.min(p.len());
+            (0..k).map(|i| p[(2 * i + 1) * p.len() / (2 * k)]).collect()
+        })
+        .filter(|p: &Vec<OperatingPoint>| !p.is_empty())
+        .collect();
+    (0..MIX_PER_SCENARIO)
+        .flat_map(|i| per.iter().filter_map(move |p| p.get(i).copied()))
+        .collect()
+}
+
 fn scalar(c: &mut Criterion) {
     for name in MODEL_NAMES {
         let Some(any) = AnyModel::from_name(name, tire()) else {
@@ -50,6 +74,20 @@ fn scalar(c: &mut Criterion) {
                 b.iter(|| any.evaluate(black_box(op)))
             });
         }
+        g.finish();
+        // A mix of points of every scenario in turn (the branch predictor sees the
+        // modes change from one call to the next, as in a simulator sweeping many
+        // wheels): time per iteration / MIX_LEN = time per evaluation.
+        let mix = mix(&any);
+        let mut g = c.benchmark_group(format!("scalar/{name}"));
+        g.throughput(Throughput::Elements(mix.len() as u64));
+        g.bench_function("mix", |b| {
+            b.iter(|| {
+                for op in &mix {
+                    let _ = black_box(any.evaluate(black_box(op)));
+                }
+            })
+        });
         g.finish();
     }
     // Concrete types: one line per model.
@@ -128,12 +166,15 @@ fn batch_group<M: TractionModel + 'static>(c: &mut Criterion, label: &str, m: &M
     if n >= 100_000 {
         g.sample_size(10).measurement_time(Duration::from_secs(3));
     }
-    g.bench_function("slices", |b| {
-        b.iter(|| m.evaluate_slices(black_box(&inp), &mut out.outputs(), OnInvalid::Fill))
-    });
-    g.bench_function("simd", |b| {
-        b.iter(|| m.evaluate_slices_simd(black_box(&inp), &mut out.outputs(), OnInvalid::Fill))
-    });
+    // Every kernel this CPU runs (`Isa::available`), by name: scalar, simd (the
+    // target's baseline), avx2, avx512; `evaluate_slices` runs the last one.
+    for isa in Isa::available() {
+        g.bench_function(isa.name(), |b| {
+            b.iter(|| {
+                m.evaluate_slices_with(black_box(&inp), &mut out.outputs(), OnInvalid::Fill, isa)
+            })
+        });
+    }
     g.finish();
 }
 
