@@ -21,10 +21,8 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
 use std::time::Duration;
 use tiretrac_benches::{scenario_points, SCENARIOS};
-use tiretrac_core::engine::{
-    ContactPatchModel, PowerLaw, PressureDistribution, Tabulated, PRESET_NAMES,
-};
-use tiretrac_core::{AnyModel, OperatingPoint, TireParams, TractionModel};
+use tiretrac_core::engine::{ContactPatchModel, PowerLaw, PressureDistribution, Tabulated};
+use tiretrac_core::{AnyModel, ModelName, OperatingPoint, TireParams, TractionModel};
 
 /// The table of `docs/figures/contact-patch-engine.png`: peak toward the leading edge.
 fn leading_peak() -> PressureDistribution {
@@ -55,9 +53,9 @@ fn engine(c: &mut Criterion) {
         .iter()
         .find(|s| s.name == "mixed")
         .unwrap_or(&SCENARIOS[0]);
-    for name in PRESET_NAMES {
-        let (Some(closed), Some(preset)) = (
-            AnyModel::from_name(name, tire),
+    for &name in ModelName::ALL {
+        let (closed, Some(preset)) = (
+            AnyModel::new(name, tire),
             ContactPatchModel::preset(name, tire),
         ) else {
             continue;

@@ -9,10 +9,10 @@ use std::collections::BTreeSet;
 
 use tiretrac_core::engine::{
     ContactPatchModel, Pieces, PowerLaw, PressureDistribution, Tabulated, Trapezoidal,
-    PRESET_MODEL_NAMES, PRESET_NAMES,
 };
 use tiretrac_core::{
-    AnyModel, Goodyear, OperatingPoint, Pressure, TireData, TireParams, TractionMode, TractionModel,
+    AnyModel, Goodyear, ModelName, OperatingPoint, Pressure, TireData, TireParams, TractionMode,
+    TractionModel,
 };
 
 /// Required agreement of a preset with its closed form.
@@ -61,13 +61,14 @@ struct Worst {
 #[test]
 fn presets_equal_the_closed_forms_on_dense_grids() {
     let mut report = Vec::new();
-    for name in PRESET_NAMES {
+    for &name in ModelName::ALL {
         let mut worst = Worst::default();
         let mut modes = BTreeSet::new();
         for (tire_name, tire) in tires() {
-            let closed = AnyModel::from_name(name, tire).unwrap();
+            let closed = AnyModel::new(name, tire);
             let engine = ContactPatchModel::preset(name, tire).unwrap();
-            assert!(PRESET_MODEL_NAMES.contains(&engine.name()) && engine.name().ends_with(name));
+            assert_eq!(engine.name(), format!("contact_patch:{name}"));
+            assert_eq!(engine.preset_name(), Some(name));
             let l = tire.contact_length();
             let fz_scale = if tire_name == "si" { 4448.0 } else { 1000.0 };
             let loads: &[f64] = if tire_name == "fr70_14" {
@@ -133,7 +134,7 @@ fn presets_equal_the_closed_forms_on_dense_grids() {
 fn goodyear_with_uniform_pressure_is_a_pressure_replacement() {
     let tire = TireParams::fr70_14();
     let closed = Goodyear::with_pressure(tire, Pressure::Uniform);
-    let engine = ContactPatchModel::preset("goodyear", tire)
+    let engine = ContactPatchModel::preset(ModelName::Goodyear, tire)
         .unwrap()
         .with_pressure(Pressure::Uniform.into());
     for &sx in &sx_grid() {
@@ -173,7 +174,7 @@ fn family_members_equal_to_uniform_and_parabolic_agree() {
             PressureDistribution::PowerLaw(PowerLaw::new(2.0).unwrap()),
         ),
     ];
-    for name in PRESET_NAMES {
+    for &name in ModelName::ALL {
         let (pieces, _) = Pieces::preset(name).unwrap();
         for (a, b) in twins {
             let ma = ContactPatchModel::new(tire, a, pieces);
@@ -271,10 +272,10 @@ fn presets_with_other_pressures_conform() {
     // Every preset with the measured-looking table; the analytic families on the two
     // models with transitions (the pieces they exercise most), to bound the run time
     // (about 8 s per run in a debug build).
-    let runs = PRESET_NAMES
-        .iter()
-        .map(|&n| (n, pressures[0]))
-        .chain([("hsri_nbs_3", pressures[1]), ("hsri_nbs_2", pressures[2])]);
+    let runs = ModelName::ALL.iter().map(|&n| (n, pressures[0])).chain([
+        (ModelName::HsriNbs3, pressures[1]),
+        (ModelName::HsriNbs2, pressures[2]),
+    ]);
     let mut failures = String::new();
     {
         for (name, (label, p)) in runs {
@@ -283,7 +284,7 @@ fn presets_with_other_pressures_conform() {
                 .with_pressure(p);
             let ex = Exceptions {
                 model: model.name(),
-                ..exceptions::for_model(name)
+                ..exceptions::for_model(name.as_str())
             };
             let r = check_conformance(
                 &model,
@@ -294,7 +295,7 @@ fn presets_with_other_pressures_conform() {
                 },
             );
             println!("== {name} with {label}\n{r}");
-            let allowed = allowed_failures(name, label);
+            let allowed = allowed_failures(name.as_str(), label);
             for (check, count) in &r.violation_counts {
                 if *count > 0 && !allowed.contains(check) {
                     failures.push_str(&format!("{name} with {label}: {check} {count}\n"));
@@ -309,7 +310,7 @@ fn presets_with_other_pressures_conform() {
 fn a_kinked_pressure_is_integrated_exactly() {
     use tiretrac_core::quadrature::integrate;
     let p = PressureDistribution::Trapezoidal(Trapezoidal::new(0.1, 0.35).unwrap());
-    let m = ContactPatchModel::preset("hsri_nbs_2", TireParams::fr70_14())
+    let m = ContactPatchModel::preset(ModelName::HsriNbs2, TireParams::fr70_14())
         .unwrap()
         .with_pressure(p);
     let l = 7.5;
@@ -335,4 +336,19 @@ fn a_kinked_pressure_is_integrated_exactly() {
             t.fy
         );
     }
+}
+
+#[test]
+fn presets_by_the_report_names() {
+    let tire = TireParams::fr70_14();
+    for &name in ModelName::ALL {
+        let by_report = name.report_name().parse::<ModelName>();
+        assert_eq!(by_report, Ok(name));
+        let preset = ContactPatchModel::preset(name, tire).unwrap();
+        assert_eq!(preset.preset_name(), Some(name));
+        assert_eq!(preset.name(), format!("contact_patch:{name}"));
+    }
+    let m = ContactPatchModel::preset("HSRI-NBS-I".parse().unwrap(), tire).unwrap();
+    assert_eq!(m.pieces(), &Pieces::preset(ModelName::HsriNbs1).unwrap().0);
+    assert_eq!(m.pressure(), &PressureDistribution::Uniform);
 }

@@ -12,7 +12,8 @@ use tiretrac_core::engine::{
     Tabulated, Transition, Trapezoidal, TABLE_CAPACITY,
 };
 use tiretrac_core::{
-    AnyModel, Error, OperatingPoint, PatchPoint, Slip, TireParams, Traction, TractionModel,
+    AnyModel, Error, ModelName, OperatingPoint, PatchPoint, Slip, TireParams, Traction,
+    TractionModel,
 };
 
 use crate::inputs::python_number;
@@ -437,9 +438,9 @@ impl PyContactPatchModel {
         tire: &Bound<'_, PyTireParams>,
         pressure: Option<Bound<'_, PyPressure>>,
     ) -> PyResult<Py<PyContactPatchModel>> {
-        let registry = crate::models::registry_name(name)?;
-        let model = ContactPatchModel::preset(registry, tire.get().inner).ok_or_else(|| {
-            PyValueError::new_err(format!("no contact-patch preset for '{registry}'"))
+        let model_name = crate::models::model_name(name)?;
+        let model = ContactPatchModel::preset(model_name, tire.get().inner).ok_or_else(|| {
+            PyValueError::new_err(format!("no contact-patch preset for '{model_name}'"))
         })?;
         let (model, pressure) = match pressure {
             Some(p) => {
@@ -501,7 +502,8 @@ impl PyContactPatchModel {
         let cls = slf.get_type().into_any();
         if let Kernel::ContactPatch(m) = base.core() {
             if let Some(name) = m.preset_name() {
-                let args = PyTuple::new(py, [PyString::new(py, name).into_any(), tire, pressure])?;
+                let name = PyString::new(py, name.as_str()).into_any();
+                let args = PyTuple::new(py, [name, tire, pressure])?;
                 return Ok((cls.getattr("preset")?, args));
             }
             let mut args = vec![tire, pressure];
@@ -517,7 +519,7 @@ impl PyContactPatchModel {
     #[getter]
     fn preset_name(slf: &Bound<'_, Self>) -> Option<&'static str> {
         match slf.as_super().get().core() {
-            Kernel::ContactPatch(m) => m.preset_name(),
+            Kernel::ContactPatch(m) => m.preset_name().map(ModelName::as_str),
             Kernel::Closed(_) => None,
         }
     }

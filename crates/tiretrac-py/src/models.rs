@@ -93,12 +93,15 @@ impl<'py> IntoPyObject<'py> for Opt<Pressure> {
 /// names when no model has that name.
 #[pyfunction]
 pub fn registry_name(name: &str) -> PyResult<&'static str> {
-    name.parse::<ModelName>()
-        .map(ModelName::as_str)
-        .map_err(|e| {
-            let known = e.known().join(", ");
-            PyKeyError::new_err(format!("unknown model '{name}'; known models: {known}"))
-        })
+    model_name(name).map(ModelName::as_str)
+}
+
+/// The registered model `name` (registry name, report name or alias), or `KeyError`.
+pub fn model_name(name: &str) -> PyResult<ModelName> {
+    name.parse::<ModelName>().map_err(|e| {
+        let known = e.known().join(", ");
+        PyKeyError::new_err(format!("unknown model '{name}'; known models: {known}"))
+    })
 }
 
 /// Declares one pyclass per registry line (see the module documentation) and

@@ -65,6 +65,18 @@ def test_preset_accepts_report_names_and_rejects_unknown():
         tt.ContactPatchModel.preset("magic_formula", TIRE)
 
 
+@pytest.mark.parametrize("name", list(tt.MODELS))
+def test_preset_by_the_report_name(name):
+    report = tt.MODELS[name].REPORT_NAME
+    engine = tt.ContactPatchModel.preset(report, TIRE)
+    assert engine == tt.ContactPatchModel.preset(name, TIRE)
+    assert engine.preset_name == name and engine.name == "contact_patch:" + name
+    op = dict(fz=1000.0, v=25.0)
+    assert engine.evaluate(0.1, alpha_deg=4, **op).fx == pytest.approx(
+        tt.MODELS[name](TIRE).evaluate(0.1, alpha_deg=4, **op).fx, rel=1e-9
+    )
+
+
 def test_pressure_replacement():
     # Goodyear with uniform pressure: the closed form's variant.
     e = tt.ContactPatchModel.preset("goodyear", TIRE, pressure=tt.Pressure.uniform())

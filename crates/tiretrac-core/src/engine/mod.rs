@@ -23,14 +23,16 @@
 //!
 //! ```
 //! use tiretrac_core::engine::{ContactPatchModel, PressureDistribution, Tabulated};
-//! use tiretrac_core::{OperatingPoint, TireParams, TractionModel};
+//! use tiretrac_core::{ModelName, OperatingPoint, TireParams, TractionModel};
 //!
 //! // A measured-looking footprint, peak shifted toward the leading edge.
 //! let xi = [0.0, 0.1, 0.25, 0.4, 0.6, 0.8, 1.0];
 //! let q = [0.0, 40.0, 62.0, 60.0, 48.0, 30.0, 0.0];
 //! let pressure = PressureDistribution::Tabulated(Tabulated::new(&xi, &q)?);
-//! let model = ContactPatchModel::preset("hsri_nbs_3", TireParams::fr70_14())
-//!     .ok_or(tiretrac_core::engine::PressureError::ZeroLoad)?
+//! // The report's name of the model, or its registry name "hsri_nbs_3".
+//! let name: ModelName = "HSRI-NBS-III".parse()?;
+//! let model = ContactPatchModel::preset(name, TireParams::fr70_14())
+//!     .ok_or("no preset")?
 //!     .with_pressure(pressure);
 //! let t = model.evaluate(&OperatingPoint::new(0.1, 4f64.to_radians(), 1000.0, 25.0))?;
 //! assert!(t.fx < 0.0 && t.fy < 0.0);
@@ -48,6 +50,7 @@ pub use pressure::{
 use crate::error::{DomainError, Error};
 use crate::friction::tire_friction;
 use crate::model::TractionModel;
+use crate::models::ModelName;
 use crate::operating::OperatingPoint;
 use crate::params::TireParams;
 use crate::patch::{PatchPoint, Region};
@@ -171,106 +174,107 @@ pub struct Pieces {
     pub carcass: Carcass,
 }
 
-/// Names of the presets, in the registry's order: the five models of the report.
-pub const PRESET_NAMES: [&str; 5] = [
-    "hsri_nbs_1",
-    "hsri_nbs_2",
-    "goodyear",
-    "sakai",
-    "hsri_nbs_3",
-];
-
-/// [`TractionModel::name`] of a model built by [`ContactPatchModel::preset`] (errors
-/// and results name it so), in the order of [`PRESET_NAMES`]; a model built from the
-/// pieces is [`ContactPatchModel::NAME`].
-pub const PRESET_MODEL_NAMES: [&str; 5] = [
-    "contact_patch:hsri_nbs_1",
-    "contact_patch:hsri_nbs_2",
-    "contact_patch:goodyear",
-    "contact_patch:sakai",
-    "contact_patch:hsri_nbs_3",
-];
-
 impl Pieces {
-    /// The pieces and pressure of the model registered as `name` (see
-    /// [`PRESET_NAMES`]), or `None`.
+    /// The pieces and pressure of the registered model `name`, or `None` for a model
+    /// that is no combination of the engine's pieces (every model of the report is).
     #[must_use]
-    pub fn preset(name: &str) -> Option<(Pieces, PressureDistribution)> {
-        use PressureDistribution::{Parabolic, Uniform};
-        let p = |limit_friction, friction, sliding, transition, adhesion, moment, carcass| Pieces {
-            limit_friction,
-            friction,
-            sliding,
-            transition,
-            adhesion,
-            moment,
-            carcass,
-        };
-        Some(match name {
-            "hsri_nbs_1" => (
-                p(
-                    LimitFriction::SpeedDependent,
-                    SlidingFriction::SpeedDependent,
-                    SlidingStress::FrozenDisplacement,
-                    Transition::None,
-                    AdhesionStress::Elastic,
-                    Moment::None,
-                    Carcass::Rigid,
-                ),
-                Uniform,
-            ),
-            "hsri_nbs_2" => (
-                p(
-                    LimitFriction::Static,
-                    SlidingFriction::SpeedDependent,
-                    SlidingStress::SlidingVelocity,
-                    Transition::Linear,
-                    AdhesionStress::Elastic,
-                    Moment::Tread,
-                    Carcass::Springs,
-                ),
-                Uniform,
-            ),
-            "goodyear" => (
-                p(
-                    LimitFriction::Static,
-                    SlidingFriction::Static,
-                    SlidingStress::SlipModulus,
-                    Transition::None,
-                    AdhesionStress::Elastic,
-                    Moment::Tread,
-                    Carcass::Rigid,
-                ),
-                Parabolic,
-            ),
-            "sakai" => (
-                p(
-                    LimitFriction::Static,
-                    SlidingFriction::Orthotropic,
-                    SlidingStress::SlidingVelocity,
-                    Transition::None,
-                    AdhesionStress::TractiveEffort,
-                    Moment::Simplified,
-                    Carcass::LateralSpring,
-                ),
-                Parabolic,
-            ),
-            "hsri_nbs_3" => (
-                p(
-                    LimitFriction::Static,
-                    SlidingFriction::SpeedDependent,
-                    SlidingStress::SlidingVelocity,
-                    Transition::Parabolic,
-                    AdhesionStress::Elastic,
-                    Moment::Tread,
-                    Carcass::Springs,
-                ),
-                Parabolic,
-            ),
-            _ => return None,
-        })
+    pub fn preset(name: ModelName) -> Option<(Pieces, PressureDistribution)> {
+        preset_entry(name).map(|p| (p.pieces, p.pressure))
     }
 }
+
+/// One preset: the model it reproduces, its name in errors and results, its pieces and
+/// pressure.
+struct Preset {
+    model: ModelName,
+    name: &'static str,
+    pieces: Pieces,
+    pressure: PressureDistribution,
+}
+
+/// The preset of `name`, if the engine has one.
+fn preset_entry(name: ModelName) -> Option<&'static Preset> {
+    PRESETS.iter().find(|p| p.model == name)
+}
+
+/// The five models of the report as engine presets, in the registry's order.
+const PRESETS: [Preset; 5] = {
+    use PressureDistribution::{Parabolic, Uniform};
+    use SlidingFriction as F;
+    let elastic = AdhesionStress::Elastic;
+    [
+        Preset {
+            model: ModelName::HsriNbs1,
+            name: "contact_patch:hsri_nbs_1",
+            pieces: Pieces {
+                limit_friction: LimitFriction::SpeedDependent,
+                friction: F::SpeedDependent,
+                sliding: SlidingStress::FrozenDisplacement,
+                transition: Transition::None,
+                adhesion: elastic,
+                moment: Moment::None,
+                carcass: Carcass::Rigid,
+            },
+            pressure: Uniform,
+        },
+        Preset {
+            model: ModelName::HsriNbs2,
+            name: "contact_patch:hsri_nbs_2",
+            pieces: Pieces {
+                limit_friction: LimitFriction::Static,
+                friction: F::SpeedDependent,
+                sliding: SlidingStress::SlidingVelocity,
+                transition: Transition::Linear,
+                adhesion: elastic,
+                moment: Moment::Tread,
+                carcass: Carcass::Springs,
+            },
+            pressure: Uniform,
+        },
+        Preset {
+            model: ModelName::Goodyear,
+            name: "contact_patch:goodyear",
+            pieces: Pieces {
+                limit_friction: LimitFriction::Static,
+                friction: F::Static,
+                sliding: SlidingStress::SlipModulus,
+                transition: Transition::None,
+                adhesion: elastic,
+                moment: Moment::Tread,
+                carcass: Carcass::Rigid,
+            },
+            pressure: Parabolic,
+        },
+        Preset {
+            model: ModelName::Sakai,
+            name: "contact_patch:sakai",
+            pieces: Pieces {
+                limit_friction: LimitFriction::Static,
+                friction: F::Orthotropic,
+                sliding: SlidingStress::SlidingVelocity,
+                transition: Transition::None,
+                adhesion: AdhesionStress::TractiveEffort,
+                moment: Moment::Simplified,
+                carcass: Carcass::LateralSpring,
+            },
+            pressure: Parabolic,
+        },
+        Preset {
+            model: ModelName::HsriNbs3,
+            name: "contact_patch:hsri_nbs_3",
+            pieces: Pieces {
+                limit_friction: LimitFriction::Static,
+                friction: F::SpeedDependent,
+                sliding: SlidingStress::SlidingVelocity,
+                transition: Transition::Parabolic,
+                adhesion: elastic,
+                moment: Moment::Tread,
+                carcass: Carcass::Springs,
+            },
+            pressure: Parabolic,
+        },
+    ]
+};
 
 /// A traction model composed of [`Pieces`] and a [`PressureDistribution`], evaluated
 /// by root finding and quadrature. See the [module documentation](self).
@@ -282,8 +286,8 @@ pub struct ContactPatchModel {
     tire: TireParams,
     pressure: PressureDistribution,
     pieces: Pieces,
-    /// Index into [`PRESET_NAMES`] of the preset it was built from.
-    preset: Option<usize>,
+    /// The model of the preset it was built from.
+    preset: Option<ModelName>,
 }
 
 impl PartialEq for ContactPatchModel {
@@ -314,7 +318,7 @@ struct Contact {
 
 impl ContactPatchModel {
     /// Name of a contact-patch model built from the pieces, in errors and results (a
-    /// preset's is in [`PRESET_MODEL_NAMES`]).
+    /// preset's is `"contact_patch:<registry name>"`).
     pub const NAME: &'static str = "contact_patch";
 
     /// The model of `pieces` with `pressure` for `tire`.
@@ -328,17 +332,17 @@ impl ContactPatchModel {
         }
     }
 
-    /// The engine form of the model registered as `name` ([`PRESET_NAMES`]: the five
-    /// models with their own pressure), or `None` for an unknown name.
+    /// The engine form of the registered model `name` with its own pressure (for a
+    /// name given as text, `"HSRI-NBS-I".parse::<ModelName>()`: registry names, the
+    /// report's names and aliases), or `None` for a model without a preset ([`Pieces::preset`]).
     #[must_use]
-    pub fn preset(name: &str, tire: TireParams) -> Option<Self> {
+    pub fn preset(name: ModelName, tire: TireParams) -> Option<Self> {
         let (pieces, pressure) = Pieces::preset(name)?;
-        let preset = PRESET_NAMES.iter().position(|&n| n == name);
         Some(Self {
             tire,
             pressure,
             pieces,
-            preset,
+            preset: Some(name),
         })
     }
 
@@ -361,11 +365,11 @@ impl ContactPatchModel {
         &self.pieces
     }
 
-    /// The preset this model was built from, if any (its pressure may have been
-    /// replaced since).
+    /// The model of the preset this one was built from, if any (its pressure may have
+    /// been replaced since).
     #[must_use]
-    pub fn preset_name(&self) -> Option<&'static str> {
-        self.preset.and_then(|i| PRESET_NAMES.get(i).copied())
+    pub const fn preset_name(&self) -> Option<ModelName> {
+        self.preset
     }
 
     /// Limits, stresses and friction at a checked `op` with `Fz > 0`.
@@ -552,9 +556,10 @@ impl ContactPatchModel {
 
 impl TractionModel for ContactPatchModel {
     fn name(&self) -> &'static str {
-        self.preset
-            .and_then(|i| PRESET_MODEL_NAMES.get(i).copied())
-            .unwrap_or(Self::NAME)
+        match self.preset.and_then(preset_entry) {
+            Some(p) => p.name,
+            None => Self::NAME,
+        }
     }
 
     fn tire(&self) -> &TireParams {
