@@ -256,7 +256,16 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, 
 
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
-        parabolic_transition_region(&self.stress, self.q_start, self.start, self.end)
+        let s = &self.stress;
+        parabolic_transition_region(
+            s.tire,
+            s.pressure,
+            s.fz,
+            s.friction,
+            self.q_start,
+            self.start,
+            self.end,
+        )
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
@@ -328,13 +337,15 @@ fn exit_anchored_integrals<T: Scalar>(pressure: Pressure, start: T, end: T) -> (
 /// `PW = W0`). Zero when `end <= start`.
 #[inline]
 #[must_use]
-pub fn parabolic_transition_region<T: Scalar, P: TireValues<T>>(
-    stress: &SlidingStress<'_, T, P>,
+pub fn parabolic_transition_region<T: Scalar>(
+    tire: &impl TireValues<T>,
+    pressure: Pressure,
+    fz: T,
+    friction: (T, T),
     q_start: (T, T),
     start: T,
     end: T,
 ) -> RegionForces<T> {
-    let (tire, pressure, fz, friction) = (stress.tire, stress.pressure, stress.fz, stress.friction);
     if end.re() <= start.re() {
         return RegionForces::zero();
     }
