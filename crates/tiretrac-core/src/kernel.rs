@@ -73,22 +73,44 @@ impl<T: Copy, P> Copy for Given<'_, T, P> {}
 /// parameters can carry derivatives; `self` contributes only the model's options (e.g.
 /// the Goodyear pressure distribution). Every [`ClosedForm`] model is a kernel.
 pub trait Kernel: TractionModel {
-    /// Forces, moment and limits at `at`.
-    fn forces<T: Scalar, P: TireValues<T>>(&self, at: Given<'_, T, P>) -> Forces<T>;
+    /// Forces, limits and, with `MOMENT`, the moment at `at`.
+    ///
+    /// Without `MOMENT` only what the forces need is computed: no moment term of any
+    /// region, no carcass term, and `mz` is `None` (for a caller that does not ask for
+    /// the moment, e.g. a batch without an `mz` output). The forces and limits are the
+    /// same bits either way.
+    fn forces_with<T: Scalar, P: TireValues<T>, const MOMENT: bool>(
+        &self,
+        at: Given<'_, T, P>,
+    ) -> Forces<T>;
+
+    /// Forces, moment and limits at `at`: [`forces_with`](Kernel::forces_with) with the
+    /// moment.
+    #[inline(always)]
+    fn forces<T: Scalar, P: TireValues<T>>(&self, at: Given<'_, T, P>) -> Forces<T> {
+        self.forces_with::<T, P, true>(at)
+    }
 }
 
 impl<M: ContactModel> Kernel for ClosedForm<M> {
-    /// The regions' integrals plus the carcass term (none without an aligning moment).
+    /// The regions' integrals plus the carcass term (none without an aligning moment,
+    /// or without `MOMENT`).
     #[inline(always)]
-    fn forces<T: Scalar, P: TireValues<T>>(&self, at: Given<'_, T, P>) -> Forces<T> {
-        let carcass = M::ALIGNING_MOMENT.then(|| self.pieces().carcass(at.tire));
-        self.pieces().contact(at).forces(carcass)
+    fn forces_with<T: Scalar, P: TireValues<T>, const MOMENT: bool>(
+        &self,
+        at: Given<'_, T, P>,
+    ) -> Forces<T> {
+        let carcass = (MOMENT && M::ALIGNING_MOMENT).then(|| self.pieces().carcass(at.tire));
+        self.pieces().contact(at).forces_with::<MOMENT>(carcass)
     }
 }
 
 impl Kernel for AnyModel {
     #[inline]
-    fn forces<T: Scalar, P: TireValues<T>>(&self, at: Given<'_, T, P>) -> Forces<T> {
-        crate::models::dispatch!(self, m => m.forces(at))
+    fn forces_with<T: Scalar, P: TireValues<T>, const MOMENT: bool>(
+        &self,
+        at: Given<'_, T, P>,
+    ) -> Forces<T> {
+        crate::models::dispatch!(self, m => m.forces_with::<T, P, MOMENT>(at))
     }
 }

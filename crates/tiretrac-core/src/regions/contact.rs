@@ -53,6 +53,15 @@ pub trait RegionValue<T: Scalar = f64> {
     /// The closed-form integrals over the region (zero for an empty region).
     fn integral(&self) -> RegionForces<T>;
 
+    /// [`integral`](RegionValue::integral), and without `MOMENT` only its forces: the
+    /// moment is then not computed and left zero. By default the whole integral (a
+    /// region whose moment is plain arithmetic, which the compiler drops when unused);
+    /// a region whose moment needs the overflow-safe product implements it.
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        self.integral()
+    }
+
     /// The field at `xi` \[length\] (meaningful inside the region).
     fn field(&self, xi: T) -> TreadPoint<T>;
 }
@@ -61,7 +70,13 @@ pub trait RegionValue<T: Scalar = f64> {
 /// [`RegionValue`]s.
 pub trait Regions<T: Scalar = f64> {
     /// The sum of the regions' integrals.
-    fn total(&self) -> RegionForces<T>;
+    fn total(&self) -> RegionForces<T> {
+        self.total_with::<true>()
+    }
+
+    /// The sum of the regions' [`integral_with`](RegionValue::integral_with) (without
+    /// `MOMENT`: the forces only, the moment left zero).
+    fn total_with<const MOMENT: bool>(&self) -> RegionForces<T>;
 
     /// The sum of the integrals of the regions of kind `kind` (zero without one).
     fn integral_of(&self, kind: Region) -> RegionForces<T>;
@@ -81,8 +96,8 @@ fn integral_if<T: Scalar, R: RegionValue<T>>(region: &R, kind: Region) -> Region
 
 impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>> Regions<T> for (A, B) {
     #[inline(always)]
-    fn total(&self) -> RegionForces<T> {
-        self.0.integral() + self.1.integral()
+    fn total_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        self.0.integral_with::<MOMENT>() + self.1.integral_with::<MOMENT>()
     }
 
     fn integral_of(&self, kind: Region) -> RegionForces<T> {
@@ -100,8 +115,10 @@ impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>> Regions<T> for (A, B) {
 
 impl<T: Scalar, A: RegionValue<T>, B: RegionValue<T>, C: RegionValue<T>> Regions<T> for (A, B, C) {
     #[inline(always)]
-    fn total(&self) -> RegionForces<T> {
-        self.0.integral() + self.1.integral() + self.2.integral()
+    fn total_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        self.0.integral_with::<MOMENT>()
+            + self.1.integral_with::<MOMENT>()
+            + self.2.integral_with::<MOMENT>()
     }
 
     fn integral_of(&self, kind: Region) -> RegionForces<T> {
@@ -192,11 +209,23 @@ impl<T: Scalar, R: Regions<T>> Contact<R, T> {
     #[inline(always)]
     #[must_use]
     pub fn forces(&self, carcass: Option<Carcass<T>>) -> Forces<T> {
-        let f = self.regions.total();
+        self.forces_with::<true>(carcass)
+    }
+
+    /// [`forces`](Contact::forces), and without `MOMENT` only the forces and limits:
+    /// no moment term is computed (the carcass is not used) and `mz` is `None`.
+    #[inline(always)]
+    #[must_use]
+    pub fn forces_with<const MOMENT: bool>(&self, carcass: Option<Carcass<T>>) -> Forces<T> {
+        let f = self.regions.total_with::<MOMENT>();
         Forces {
             fx: f.fx,
             fy: f.fy,
-            mz: carcass.map(|c| f.mz + c.moment(f.fx, f.fy)),
+            mz: if MOMENT {
+                carcass.map(|c| f.mz + c.moment(f.fx, f.fy))
+            } else {
+                None
+            },
             adhesion_limit: self.adhesion_limit.fraction,
             transition_limit: self.transition_limit,
         }

@@ -100,16 +100,28 @@ pub fn safe_product(factors: &[f64]) -> f64 {
     if factors.contains(&0.0) {
         return 0.0;
     }
+    scaled_product(factors.iter().copied())
+}
+
+/// [`safe_product`] of the factors `factors` yields (one lane of a lane product).
+pub(crate) fn safe_product_of(factors: impl Iterator<Item = f64> + Clone) -> f64 {
+    let naive = factors.clone().fold(1.0, |p, f| p * f);
+    if naive.is_finite() && naive != 0.0 {
+        return naive;
+    }
+    if factors.clone().any(|f| f == 0.0) {
+        return 0.0;
+    }
     scaled_product(factors)
 }
 
 /// [`safe_product`] with mantissas and binary exponents kept apart (no factor is zero).
 #[cold]
 #[inline(never)]
-fn scaled_product(factors: &[f64]) -> f64 {
+fn scaled_product(factors: impl Iterator<Item = f64>) -> f64 {
     let mut mantissa = 1.0;
     let mut exponent: i32 = 0;
-    for &f in factors {
+    for f in factors {
         if f == 0.0 {
             return 0.0;
         }
@@ -138,22 +150,40 @@ pub fn adhesion_region<T: Scalar>(
     slip: &Slip<T>,
     limit: AdhesionLimit<T>,
 ) -> RegionForces<T> {
+    adhesion_region_with::<T, true>(tire, slip, limit)
+}
+
+/// [`adhesion_region`]; without `MOMENT` the forces only (moment not computed, zero).
+#[inline(always)]
+pub(crate) fn adhesion_region_with<T: Scalar, const MOMENT: bool>(
+    tire: &impl TireValues<T>,
+    slip: &Slip<T>,
+    limit: AdhesionLimit<T>,
+) -> RegionForces<T> {
     let a = limit.fraction;
-    if a.re() <= 0.0 {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (kx, ky) = tread_stiffness(tire);
-    let (ex, ey) = slip.stress_direction;
-    let qa = limit.stress;
-    let one = T::cst(1.0);
-    let f = l * -0.5 * qa * a;
-    RegionForces {
-        fx: f * ex,
-        fy: f * ey,
-        mz: -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
-            - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a]),
-    }
+    T::branch(
+        a.is_le(T::cst(0.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (kx, ky) = tread_stiffness(tire);
+            let (ex, ey) = slip.stress_direction;
+            let qa = limit.stress;
+            let one = T::cst(1.0);
+            let f = l * -0.5 * qa * a;
+            RegionForces {
+                fx: f * ex,
+                fy: f * ey,
+                mz: if MOMENT {
+                    -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
+                        - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a])
+                } else {
+                    T::cst(0.0)
+                },
+            }
+        },
+    )
 }
 
 /// Sliding region `xi_a < xi <= L` with the tread displacement frozen at its
@@ -173,52 +203,83 @@ pub fn frozen_sliding_region<T: Scalar>(
     limit: AdhesionLimit<T>,
 ) -> RegionForces<T> {
     let a = limit.fraction;
-    if a.re() >= 1.0 {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (kx, ky) = tread_stiffness(tire);
-    let (ex, ey) = slip.stress_direction;
-    let qa = limit.stress;
-    let (ua, va) = (qa * ex / kx, qa * ey / ky);
-    let len = l * (T::cst(1.0) - a);
-    RegionForces {
-        fx: -qa * ex * len,
-        fy: -qa * ey * len,
-        mz: qa * len * (ey * (l * 0.5 * a + ua) - ex * va),
-    }
+    T::branch(
+        a.is_ge(T::cst(1.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (kx, ky) = tread_stiffness(tire);
+            let (ex, ey) = slip.stress_direction;
+            let qa = limit.stress;
+            let (ua, va) = (qa * ex / kx, qa * ey / ky);
+            let len = l * (T::cst(1.0) - a);
+            RegionForces {
+                fx: -qa * ex * len,
+                fy: -qa * ey * len,
+                mz: qa * len * (ey * (l * 0.5 * a + ua) - ex * va),
+            }
+        },
+    )
 }
 
-/// Fully developed sliding region `xi_0 <= xi <= L` under the [`SlidingStress`]
-/// `w q = (Fz/L) p(xi/L) (m_x, m_y)`, with the elastic tread displacement that stress
-/// produces, `u = w qx/(w kx)`, `v = w qy/(w ky)`. With `t0 = xi_0 / L`, `P0`, `P1`, `Q`
-/// the [`Pressure`] integrals `int p`, `int t p`, `int p^2`:
+/// Fully developed sliding region `xi_0 <= xi <= L` with a sliding stress proportional
+/// to the pressure along a fixed direction: `w q = (Fz/L) p(xi/L) (m_x, m_y)`, and the
+/// elastic tread displacement that stress produces, `u = w qx/(w kx)`, `v = w qy/(w ky)`.
+///
+/// The "friction vector" `m` is the model's choice: HSRI-NBS-II/III
+/// `mu (cos theta, sin theta)` (opposing the sliding velocity, eq. 52); Goodyear
+/// `mu0 e` (opposing the slip-modulus vector, eq. 82); Sakai `(mu_x cos theta,
+/// mu_y sin theta)` (orthotropic). With `t0 = xi_0 / L`, `P0`, `P1`, `Q` the
+/// [`Pressure`] integrals `int p`, `int t p`, `int p^2`:
 ///
 /// - `Fxs = -Fz m_x (1 - P0(t0))`, `Fys = -Fz m_y (1 - P0(t0))`,
 /// - `Mzs = -Fz m_y L [(1 - P0(t0))/2 - (P1(1) - P1(t0))]
 ///          + (Fz^2/L) m_x m_y (1/(w kx) - 1/(w ky)) (Q(1) - Q(t0))`.
 #[inline(always)]
 #[must_use]
-pub fn sliding_region<T: Scalar, P: TireValues<T>>(
-    stress: &SlidingStress<'_, T, P>,
+pub fn sliding_region<T: Scalar>(
+    tire: &impl TireValues<T>,
+    pressure: Pressure,
+    fz: T,
+    friction: (T, T),
     start: T,
 ) -> RegionForces<T> {
-    let (tire, pressure, fz, friction) = (stress.tire, stress.pressure, stress.fz, stress.friction);
-    if start.re() >= 1.0 {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (kx, ky) = tread_stiffness(tire);
-    let (mx, my) = friction;
-    let one = T::cst(1.0);
-    let load = one - pressure.moment0(start);
-    let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
-    let sq = pressure.square_integral(one) - pressure.square_integral(start);
-    RegionForces {
-        fx: -fz * mx * load,
-        fy: -fz * my * load,
-        mz: -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq]),
-    }
+    sliding_region_with::<T, true>(tire, pressure, fz, friction, start)
+}
+
+/// [`sliding_region`]; without `MOMENT` the forces only (moment not computed, zero).
+#[inline(always)]
+pub(crate) fn sliding_region_with<T: Scalar, const MOMENT: bool>(
+    tire: &impl TireValues<T>,
+    pressure: Pressure,
+    fz: T,
+    friction: (T, T),
+    start: T,
+) -> RegionForces<T> {
+    T::branch(
+        start.is_ge(T::cst(1.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (kx, ky) = tread_stiffness(tire);
+            let (mx, my) = friction;
+            let one = T::cst(1.0);
+            let load = one - pressure.moment0(start);
+            let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
+            let sq = pressure.square_integral(one) - pressure.square_integral(start);
+            RegionForces {
+                fx: -fz * mx * load,
+                fy: -fz * my * load,
+                mz: if MOMENT {
+                    -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq])
+                } else {
+                    T::cst(0.0)
+                },
+            }
+        },
+    )
 }
 
 /// The adhesion region `0 <= xi <= xi_a` as a value: the tread tip sticks to the road,
@@ -240,6 +301,11 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Adhesion<'_, T, P> {
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
         adhesion_region(self.tire, &self.slip, self.limit)
+    }
+
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        adhesion_region_with::<T, MOMENT>(self.tire, &self.slip, self.limit)
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
@@ -342,7 +408,13 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
 
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
-        sliding_region(&self.stress, self.start)
+        self.integral_with::<true>()
+    }
+
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let s = &self.stress;
+        sliding_region_with::<T, MOMENT>(s.tire, s.pressure, s.fz, s.friction, self.start)
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
@@ -421,7 +493,7 @@ mod tests {
         let fz = 1000.0;
         for p in [Pressure::Uniform, Pressure::Parabolic] {
             for &(m, t0) in &[((0.5, 0.7), 0.0), ((0.9, -0.1), 0.3), ((-0.2, 0.6), 0.85)] {
-                let r = sliding_region(&SlidingStress::new(&tire, p, fz, m), t0);
+                let r = sliding_region(&tire, p, fz, m, t0);
                 let q = |xi: f64| {
                     let n = p.line_load(fz, l, xi);
                     let (qx, qy) = (n * m.0, n * m.1);
@@ -474,8 +546,7 @@ mod tests {
         let lim = Pressure::Uniform.adhesion_limit(1.0, 1.0, d.contact_length, slip.slip_modulus);
         assert_eq!(adhesion_region(&tire, &slip, lim).mz, 0.0);
         // A zero friction component in the sliding region, the same tire.
-        let stress = SlidingStress::new(&tire, Pressure::Parabolic, 1e100, (1e100, 0.0));
-        let r = sliding_region(&stress, 0.0);
+        let r = sliding_region(&tire, Pressure::Parabolic, 1e100, (1e100, 0.0), 0.0);
         assert!(r.mz.is_finite(), "{r:?}");
         // Rigid carcass (1/Kx - 1/Ky = 0) with forces whose product overflows.
         assert_eq!(

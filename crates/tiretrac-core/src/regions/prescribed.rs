@@ -18,6 +18,7 @@
 use super::{RegionForces, RegionValue, SlidingStress, TreadPoint};
 use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
+use crate::pressure::Pressure;
 use crate::scalar::Scalar;
 
 /// Region `0 <= xi <= a L` with line loads `w q = (xi/L^2) (G_x, G_y)` and displacements
@@ -40,25 +41,28 @@ pub fn linear_region<T: Scalar>(
     displacement_gradient: (T, T),
     end: T,
 ) -> RegionForces<T> {
-    if end.re() <= 0.0 {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (gx, gy) = stress_gradient;
-    let (du, dv) = displacement_gradient;
-    let a2 = end * end;
-    let a3 = a2 * end;
-    RegionForces {
-        fx: gx * -0.5 * a2,
-        fy: gy * -0.5 * a2,
-        mz: -gy * l * (a2 * 0.25 - a3 / 3.0) + (du * gy - dv * gx) * l * a3 / 3.0,
-    }
+    T::branch(
+        end.is_le(T::cst(0.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (gx, gy) = stress_gradient;
+            let (du, dv) = displacement_gradient;
+            let a2 = end * end;
+            let a3 = a2 * end;
+            RegionForces {
+                fx: gx * -0.5 * a2,
+                fy: gy * -0.5 * a2,
+                mz: -gy * l * (a2 * 0.25 - a3 / 3.0) + (du * gy - dv * gx) * l * a3 / 3.0,
+            }
+        },
+    )
 }
 
 /// Sliding region `t0 = xi_0/L <= t <= 1` with line loads `w q = (Fz/L) p(t) (m_x, m_y)`
-/// (the [`SlidingStress`])
 /// and displacements decreasing linearly from `(u_0, v_0)` at `xi_0` to zero at the exit,
-/// `(u, v) = (u_0, v_0) (1 - t)/(1 - t0)`. With the [`Pressure`](crate::Pressure) integrals
+/// `(u, v) = (u_0, v_0) (1 - t)/(1 - t0)`. With the [`Pressure`] integrals
 /// `P0 = int p`, `P1 = int t p` over `t0..1`:
 ///
 /// - `Fx = -Fz m_x P0`, `Fy = -Fz m_y P0`,
@@ -68,27 +72,33 @@ pub fn linear_region<T: Scalar>(
 /// displacement profile; it stays bounded as `t0 -> 1`.
 #[inline]
 #[must_use]
-pub fn relaxing_sliding_region<T: Scalar, P: TireValues<T>>(
-    stress: &SlidingStress<'_, T, P>,
+pub fn relaxing_sliding_region<T: Scalar>(
+    tire: &impl TireValues<T>,
+    pressure: Pressure,
+    fz: T,
+    friction: (T, T),
     start: T,
     start_displacement: (T, T),
 ) -> RegionForces<T> {
-    let (tire, pressure, fz, friction) = (stress.tire, stress.pressure, stress.fz, stress.friction);
-    if start.re() >= 1.0 {
-        return RegionForces::zero();
-    }
-    let l = tire.contact_length();
-    let (mx, my) = friction;
-    let (u0, v0) = start_displacement;
-    let one = T::cst(1.0);
-    let p0 = one - pressure.moment0(start);
-    let p1 = pressure.moment1(one) - pressure.moment1(start);
-    let mean_profile = (p0 - p1) / (one - start);
-    RegionForces {
-        fx: -fz * mx * p0,
-        fy: -fz * my * p0,
-        mz: -fz * my * l * (p0 * 0.5 - p1) + fz * (u0 * my - v0 * mx) * mean_profile,
-    }
+    T::branch(
+        start.is_ge(T::cst(1.0)),
+        RegionForces::zero,
+        #[inline(always)]
+        || {
+            let l = tire.contact_length();
+            let (mx, my) = friction;
+            let (u0, v0) = start_displacement;
+            let one = T::cst(1.0);
+            let p0 = one - pressure.moment0(start);
+            let p1 = pressure.moment1(one) - pressure.moment1(start);
+            let mean_profile = (p0 - p1) / (one - start);
+            RegionForces {
+                fx: -fz * mx * p0,
+                fy: -fz * my * p0,
+                mz: -fz * my * l * (p0 * 0.5 - p1) + fz * (u0 * my - v0 * mx) * mean_profile,
+            }
+        },
+    )
 }
 
 /// [`linear_region`] as a value (Sakai's adhesion region, eq. 110, 114): line loads
@@ -149,7 +159,15 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
 
     #[inline(always)]
     fn integral(&self) -> RegionForces<T> {
-        relaxing_sliding_region(&self.stress, self.start, self.start_displacement)
+        let (s, start) = (&self.stress, self.start);
+        relaxing_sliding_region(
+            s.tire,
+            s.pressure,
+            s.fz,
+            s.friction,
+            start,
+            self.start_displacement,
+        )
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
@@ -169,7 +187,6 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pressure::Pressure;
     use crate::quadrature::integrate;
 
     /// Closed forms vs adaptive quadrature of the same polynomial fields: exact up to
@@ -228,7 +245,7 @@ mod tests {
                 ((-0.2, 0.6), 0.85, (-0.05, 0.1)),
                 ((0.3, 0.3), 0.999_999, (0.0, 0.4)),
             ] {
-                let r = relaxing_sliding_region(&SlidingStress::new(&tire, p, fz, m), t0, d0);
+                let r = relaxing_sliding_region(&tire, p, fz, m, t0, d0);
                 let x0 = t0 * l;
                 let field = |xi: f64| {
                     let n = p.line_load(fz, l, xi);
@@ -258,11 +275,7 @@ mod tests {
             }
         }
         assert_eq!(
-            relaxing_sliding_region(
-                &SlidingStress::new(&tire, Pressure::Parabolic, fz, (1.0, 1.0)),
-                1.0,
-                (1.0, 1.0)
-            ),
+            relaxing_sliding_region(&tire, Pressure::Parabolic, fz, (1.0, 1.0), 1.0, (1.0, 1.0)),
             RegionForces::default()
         );
     }
