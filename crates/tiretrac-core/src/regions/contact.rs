@@ -50,16 +50,17 @@ pub trait RegionValue<T: Scalar = f64> {
     /// Which kind of region it is (where it lies, and the patch pictures).
     const REGION: Region;
 
-    /// The closed-form integrals over the region (zero for an empty region).
-    fn integral(&self) -> RegionForces<T>;
+    /// The closed-form integrals over the region (zero for an empty region), and without
+    /// `MOMENT` only its forces: the moment is then not computed and left zero (a region
+    /// whose moment is plain arithmetic may compute it anyway; the compiler drops it when
+    /// unused).
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T>;
 
-    /// [`integral`](RegionValue::integral), and without `MOMENT` only its forces: the
-    /// moment is then not computed and left zero. By default the whole integral (a
-    /// region whose moment is plain arithmetic, which the compiler drops when unused);
-    /// a region whose moment needs the overflow-safe product implements it.
+    /// The closed-form integrals over the region:
+    /// [`integral_with`](RegionValue::integral_with) with the moment.
     #[inline(always)]
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        self.integral()
+    fn integral(&self) -> RegionForces<T> {
+        self.integral_with::<true>()
     }
 
     /// The field at `xi` \[length\] (meaningful inside the region).

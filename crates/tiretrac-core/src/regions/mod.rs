@@ -299,11 +299,6 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Adhesion<'_, T, P> {
     const REGION: Region = Region::Adhesion;
 
     #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
-        adhesion_region(self.tire, &self.slip, self.limit)
-    }
-
-    #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         adhesion_region_with::<T, MOMENT>(self.tire, &self.slip, self.limit)
     }
@@ -337,7 +332,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for FrozenSliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         frozen_sliding_region(self.tire, &self.slip, self.limit)
     }
 
@@ -405,11 +400,6 @@ pub struct Sliding<'a, T = f64, P = TireParams> {
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
-
-    #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
-        self.integral_with::<true>()
-    }
 
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {

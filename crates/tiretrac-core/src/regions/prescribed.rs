@@ -119,7 +119,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
     const REGION: Region = Region::Adhesion;
 
     #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         linear_region(
             self.tire,
             self.stress_gradient,
@@ -158,7 +158,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         let (s, start) = (&self.stress, self.start);
         relaxing_sliding_region(
             s.tire,

@@ -265,11 +265,6 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> 
     const REGION: Region = Region::Transition;
 
     #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
-        linear_transition_region(self.tire, self.start, self.end, self.q_start, self.q_end)
-    }
-
-    #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         linear_transition_region_with::<T, MOMENT>(
             self.tire,
@@ -308,11 +303,6 @@ pub struct ParabolicTransition<'a, T = f64, P = TireParams> {
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, P> {
     const REGION: Region = Region::Transition;
-
-    #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
-        self.integral_with::<true>()
-    }
 
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
