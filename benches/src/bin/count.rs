@@ -37,6 +37,9 @@ const IMPLS: &[&str] = &[
     "generic",
     "lanes4",
     "lanes8",
+    "lanes16",
+    "lanes32",
+    "lanes16_mz",
     "lanes4_mz",
     "lanes8_mz",
 ];
@@ -144,6 +147,9 @@ fn main() -> ExitCode {
         "generic" => slices(&Generic(any), &soa, &mut fx, &mut fy, &mut al, None),
         "lanes4" => lanes::<4>(&any, &soa, &mut fx, &mut fy, &mut al, false),
         "lanes8" => lanes::<8>(&any, &soa, &mut fx, &mut fy, &mut al, false),
+        "lanes16" => lanes::<16>(&any, &soa, &mut fx, &mut fy, &mut al, false),
+        "lanes32" => lanes::<32>(&any, &soa, &mut fx, &mut fy, &mut al, false),
+        "lanes16_mz" => lanes::<16>(&any, &soa, &mut fx, &mut fy, &mut al, true),
         "lanes4_mz" => lanes::<4>(&any, &soa, &mut fx, &mut fy, &mut al, true),
         "lanes8_mz" => lanes::<8>(&any, &soa, &mut fx, &mut fy, &mut al, true),
         name if Isa::from_name(name).is_some() => {

@@ -100,8 +100,14 @@ impl<M: ContactModel> Kernel for ClosedForm<M> {
         &self,
         at: Given<'_, T, P>,
     ) -> Forces<T> {
-        let carcass = (MOMENT && M::ALIGNING_MOMENT).then(|| self.pieces().carcass(at.tire));
-        self.pieces().contact(at).forces_with::<MOMENT>(carcass)
+        let contact = self.pieces().contact(at);
+        if M::ALIGNING_MOMENT {
+            let carcass = MOMENT.then(|| self.pieces().carcass(at.tire));
+            contact.forces_with::<MOMENT>(carcass)
+        } else {
+            // No moment to report: none of its terms is computed.
+            contact.forces_with::<false>(None)
+        }
     }
 }
 

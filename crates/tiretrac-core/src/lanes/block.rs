@@ -204,8 +204,12 @@ fn finish_apart<M: TractionModel + ?Sized>(
 /// except that without an `mz` output no moment is computed (so a point whose moment
 /// alone would overflow is not an error there).
 ///
+/// Always inlined, so that called inside a function with wider target features (e.g.
+/// pulp's `vectorize`) the whole loop is compiled for them.
+///
 /// # Errors
 /// As [`EvaluateSlices::evaluate_slices`](crate::EvaluateSlices::evaluate_slices).
+#[inline(always)]
 pub fn evaluate_slices_lanes<M: Kernel + ?Sized, const N: usize>(
     model: &M,
     inputs: &Inputs<'_>,
@@ -482,6 +486,7 @@ mod tests {
             for m in models(tire) {
                 checked += compare::<4>(&m, &pts);
                 checked += compare::<8>(&m, &pts);
+                checked += compare::<16>(&m, &pts);
             }
         }
         assert!(checked > 500_000, "{checked}");
@@ -569,6 +574,7 @@ mod tests {
             for m in models(tires()[t]) {
                 compare::<4>(&m, &pts);
                 compare::<8>(&m, &pts);
+                compare::<16>(&m, &pts);
             }
         }
     }

@@ -227,7 +227,8 @@ impl<const N: usize> Scalar for Lanes<N> {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         let x = self.0;
-        if x.iter().all(|a| a.abs() <= core::f64::consts::FRAC_PI_2) {
+        let half_pi = Self::splat(core::f64::consts::FRAC_PI_2);
+        if self.map(f64::abs).is_le(half_pi).all() {
             // The slip-angle domain: the branch-free polynomial of `slip::sin_cos` on
             // every lane (a loop the compiler vectorises).
             let sc: [(f64, f64); N] = core::array::from_fn(|i| crate::slip::sin_cos_half_pi(x[i]));
@@ -243,7 +244,7 @@ impl<const N: usize> Scalar for Lanes<N> {
     fn unit(x: Self, y: Self) -> ((Self, Self), Self) {
         // `slip::unit`'s direct path on all lanes when every lane takes it.
         let r2 = x * x + y * y;
-        if r2.0.iter().all(|&r| r > SAFE_MIN && r < SAFE_MAX) {
+        if (r2.is_gt(Self::splat(SAFE_MIN)) & r2.is_lt(Self::splat(SAFE_MAX))).all() {
             let h = r2.sqrt();
             let inv = Self::splat(1.0) / h;
             return ((x * inv, y * inv), h);
@@ -255,7 +256,8 @@ impl<const N: usize> Scalar for Lanes<N> {
         // `regions::safe_product` lane by lane: the plain product where it is finite and
         // non-zero, exactly zero where a factor is zero, rescaled (cold) elsewhere.
         let naive = factors.iter().fold(Self::splat(1.0), |p, &f| p * f);
-        let plain = LaneMask(naive.0.map(|p| p.is_finite() && p != 0.0));
+        // Finite and non-zero, as `regions::safe_product` tests it.
+        let plain = LaneMask(naive.0.map(|p| (p * 0.0 == 0.0) & (p != 0.0)));
         if plain.all() {
             return naive;
         }
