@@ -31,15 +31,18 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 use crate::pressure::AdhesionLimit;
 use crate::regions::{RegionForces, TreadPoint};
 
-/// A real number, or a real number carrying derivatives, as the model kernels compute
-/// with it. Implemented for `f64` (the evaluation path) and, with the `derivatives`
-/// feature, for `num_dual::DualSVec64<N>`.
+/// A real number, a real number carrying derivatives, or several independent real
+/// numbers, as the model kernels compute with it. Implemented for `f64` (the evaluation
+/// path), [`Lanes<N>`](crate::lanes::Lanes) (`N` points at once) and, with the
+/// `derivatives` feature, for `num_dual::DualSVec64<N>`.
 ///
-/// The arithmetic operators and the methods are the plain IEEE operations for `f64`; the
-/// few helpers where the `f64` path uses a hand-written fast or overflow-safe form
-/// ([`sin_cos`](Scalar::sin_cos), [`unit`](Scalar::unit), [`product`](Scalar::product))
-/// keep that form for `f64` and have the straightforward differentiable equivalent for
-/// dual numbers.
+/// The arithmetic operators and the methods are the plain IEEE operations for `f64` (lane
+/// by lane for lanes); the few helpers where the `f64` path uses a hand-written fast or
+/// overflow-safe form ([`sin_cos`](Scalar::sin_cos), [`unit`](Scalar::unit),
+/// [`product`](Scalar::product)) keep that form for `f64` and lanes and have the
+/// straightforward differentiable equivalent for dual numbers. Every branch of a kernel
+/// is a comparison ([`is_lt`](Scalar::is_lt), ...) and a [`branch`](Scalar::branch)
+/// (see the [module documentation](self)).
 pub trait Scalar:
     Copy
     + core::fmt::Debug

@@ -19,7 +19,7 @@
 //! A comparison gives a [`LaneMask`] (one `bool` per lane) and each branch of the
 //! kernels is a [`Scalar::branch`]: when all lanes take the same side only that side is
 //! computed; when they differ both sides are computed on all lanes and blended lane by
-//! lane with [`Select`]. The side a lane does not take may compute anything (an
+//! lane with [`Select`](crate::scalar::Select). The side a lane does not take may compute anything (an
 //! infinity, a NaN): it is discarded by the blend, and no operation traps.
 //!
 //! # Why the results are bit-identical
