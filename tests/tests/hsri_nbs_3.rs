@@ -370,3 +370,22 @@ fn carcass_term_is_the_documented_one() {
         assert_eq!(m.carcass_moment(fx, fy), expect, "{fx} {fy}");
     }
 }
+
+/// Spot checks at a few points whose values are known by hand.
+mod unit {
+    use tiretrac_core::{HsriNbs3, OperatingPoint, TireParams, TractionMode, TractionModel};
+
+    #[test]
+    fn complete_adhesion_only_without_slip() {
+        let m = HsriNbs3::new(TireParams::fr70_14());
+        let free = m
+            .evaluate(&OperatingPoint::new(0.0, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(free.mode, TractionMode::CompleteAdhesion);
+        assert_eq!((free.fx, free.fy, free.mz), (0.0, 0.0, Some(0.0)));
+        let small = m
+            .evaluate(&OperatingPoint::new(1e-6, 0.0, 1000.0, 25.0))
+            .unwrap();
+        assert_eq!(small.mode, TractionMode::AdhesionTransitionSliding);
+    }
+}

@@ -299,16 +299,6 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Adhesion<'_, T, P> {
     const REGION: Region = Region::Adhesion;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (T::cst(0.0), self.limit.fraction)
-    }
-
-    #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
-        adhesion_region(self.tire, &self.slip, self.limit)
-    }
-
-    #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         adhesion_region_with::<T, MOMENT>(self.tire, &self.slip, self.limit)
     }
@@ -342,12 +332,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for FrozenSliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (self.limit.fraction, T::cst(1.0))
-    }
-
-    #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         frozen_sliding_region(self.tire, &self.slip, self.limit)
     }
 
@@ -358,19 +343,57 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for FrozenSliding<'_, T, P> {
     }
 }
 
-/// The fully developed sliding region `xi_0 <= xi <= L` as a value: sliding stress
-/// `(Fz/L) p(xi/L) m` along the friction vector `m`, elastic tread displacement;
-/// integral [`sliding_region`].
+/// The fully developed sliding stress of a contact: proportional to the pressure along a
+/// fixed "friction vector" `m`, `w q = (Fz/L) p(xi/L) (m_x, m_y)`.
+///
+/// `m` is the model's choice: HSRI-NBS-II/III `mu (cos theta, sin theta)` (opposing the
+/// sliding velocity, eq. 52); Goodyear `mu0 e` (opposing the slip-modulus vector,
+/// eq. 82); Sakai `(mu_x cos theta, mu_y sin theta)` (orthotropic). The regions that
+/// carry it ([`Sliding`], [`ParabolicTransition`], [`RelaxingSliding`]) hold it as one
+/// value.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sliding<'a, T = f64, P = TireParams> {
+pub struct SlidingStress<'a, T = f64, P = TireParams> {
     /// The tire.
     pub tire: &'a P,
+    /// The friction vector `m`.
+    pub friction: (T, T),
     /// The pressure distribution.
     pub pressure: Pressure,
     /// `Fz` \[force\].
     pub fz: T,
-    /// The friction vector `m` (see [`sliding_region`]).
-    pub friction: (T, T),
+}
+
+impl<'a, T: Scalar, P: TireValues<T>> SlidingStress<'a, T, P> {
+    /// The sliding stress along `friction` on `tire` under `pressure` and load `fz`.
+    #[inline(always)]
+    #[must_use]
+    pub const fn new(tire: &'a P, pressure: Pressure, fz: T, friction: (T, T)) -> Self {
+        Self {
+            tire,
+            friction,
+            pressure,
+            fz,
+        }
+    }
+
+    /// The line load `w q` at `xi` \[length\] [force/length].
+    #[inline(always)]
+    #[must_use]
+    pub fn at(&self, xi: T) -> (T, T) {
+        let n = self
+            .pressure
+            .line_load(self.fz, self.tire.contact_length(), xi);
+        let (mx, my) = self.friction;
+        (n * mx, n * my)
+    }
+}
+
+/// The fully developed sliding region `xi_0 <= xi <= L` as a value: the sliding stress,
+/// elastic tread displacement; integral [`sliding_region`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sliding<'a, T = f64, P = TireParams> {
+    /// The sliding stress.
+    pub stress: SlidingStress<'a, T, P>,
     /// `xi_0 / L`.
     pub start: T,
 }
@@ -379,32 +402,13 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (self.start, T::cst(1.0))
-    }
-
-    #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
-        sliding_region(self.tire, self.pressure, self.fz, self.friction, self.start)
-    }
-
-    #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        sliding_region_with::<T, MOMENT>(
-            self.tire,
-            self.pressure,
-            self.fz,
-            self.friction,
-            self.start,
-        )
+        let s = &self.stress;
+        sliding_region_with::<T, MOMENT>(s.tire, s.pressure, s.fz, s.friction, self.start)
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
-        let n = self
-            .pressure
-            .line_load(self.fz, self.tire.contact_length(), xi);
-        let (mx, my) = self.friction;
-        TreadPoint::elastic((n * mx, n * my), tread_stiffness(self.tire))
+        TreadPoint::elastic(self.stress.at(xi), tread_stiffness(self.stress.tire))
     }
 }
 

@@ -15,7 +15,7 @@
 //! Both return the region's [`RegionForces`]: `Fx = -int w qx`, `Fy = -int w qy`,
 //! `Mz = -int [(L/2 - xi - u) w qy + v w qx] dxi` (the tread part of eq. 25).
 
-use super::{RegionForces, RegionValue, TreadPoint};
+use super::{RegionForces, RegionValue, SlidingStress, TreadPoint};
 use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
 use crate::pressure::Pressure;
@@ -119,12 +119,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
     const REGION: Region = Region::Adhesion;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (T::cst(0.0), self.end)
-    }
-
-    #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         linear_region(
             self.tire,
             self.stress_gradient,
@@ -147,18 +142,12 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
     }
 }
 
-/// [`relaxing_sliding_region`] as a value (Sakai's sliding region, Figure 21): line
-/// loads `(Fz/L) p(t) m`, displacements decreasing linearly to zero at the exit.
+/// [`relaxing_sliding_region`] as a value (Sakai's sliding region, Figure 21): the
+/// sliding stress, displacements decreasing linearly to zero at the exit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RelaxingSliding<'a, T = f64, P = TireParams> {
-    /// The tire.
-    pub tire: &'a P,
-    /// The pressure distribution.
-    pub pressure: Pressure,
-    /// `Fz` \[force\].
-    pub fz: T,
-    /// The friction vector `m`.
-    pub friction: (T, T),
+    /// The sliding stress.
+    pub stress: SlidingStress<'a, T, P>,
     /// `xi_0 / L`.
     pub start: T,
     /// `(u_0, v_0)` at `xi_0` \[length\].
@@ -169,32 +158,26 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     #[inline(always)]
-    fn span(&self) -> (T, T) {
-        (self.start, T::cst(1.0))
-    }
-
-    #[inline(always)]
-    fn integral(&self) -> RegionForces<T> {
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let (s, start) = (&self.stress, self.start);
         relaxing_sliding_region(
-            self.tire,
-            self.pressure,
-            self.fz,
-            self.friction,
-            self.start,
+            s.tire,
+            s.pressure,
+            s.fz,
+            s.friction,
+            start,
             self.start_displacement,
         )
     }
 
     fn field(&self, xi: T) -> TreadPoint<T> {
-        let l = self.tire.contact_length();
-        let n = self.pressure.line_load(self.fz, l, xi);
-        let (mx, my) = self.friction;
-        let x0 = self.start * l;
+        let l = self.stress.tire.contact_length();
+        let (qx, qy) = self.stress.at(xi);
         let (u0, v0) = self.start_displacement;
-        let r = (l - xi) / (l - x0);
+        let r = (l - xi) / (l - self.start * l);
         TreadPoint {
-            qx: n * mx,
-            qy: n * my,
+            qx,
+            qy,
             u: u0 * r,
             v: v0 * r,
         }
