@@ -877,6 +877,43 @@ impl<M: TractionModel + 'static> EvaluateSlices for M {
     }
 }
 
+/// Owned output buffers for the slice-API tests, every slot pre-filled with 7 so
+/// that a slot the evaluation leaves unwritten shows.
+#[cfg(test)]
+pub(crate) struct Bufs {
+    pub(crate) fx: Vec<f64>,
+    pub(crate) fy: Vec<f64>,
+    pub(crate) mz: Vec<f64>,
+    pub(crate) a: Vec<f64>,
+    pub(crate) s: Vec<f64>,
+    pub(crate) mode: Vec<u8>,
+}
+
+#[cfg(test)]
+impl Bufs {
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            fx: vec![7.0; n],
+            fy: vec![7.0; n],
+            mz: vec![7.0; n],
+            a: vec![7.0; n],
+            s: vec![7.0; n],
+            mode: vec![7; n],
+        }
+    }
+    /// All output columns; the moment column only when `moment`.
+    pub(crate) fn outputs(&mut self, moment: bool) -> Outputs<'_> {
+        Outputs {
+            fx: &mut self.fx,
+            fy: &mut self.fy,
+            mz: moment.then_some(&mut self.mz[..]),
+            adhesion_limit: Some(&mut self.a),
+            transition_limit: Some(&mut self.s),
+            mode: Some(&mut self.mode),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -887,37 +924,7 @@ mod tests {
         HsriNbs1::new(TireParams::fr70_14())
     }
 
-    /// Owned output buffers for tests.
-    struct Bufs {
-        fx: Vec<f64>,
-        fy: Vec<f64>,
-        mz: Vec<f64>,
-        a: Vec<f64>,
-        s: Vec<f64>,
-        mode: Vec<u8>,
-    }
-
     impl Bufs {
-        fn new(n: usize) -> Self {
-            Self {
-                fx: vec![7.0; n],
-                fy: vec![7.0; n],
-                mz: vec![7.0; n],
-                a: vec![7.0; n],
-                s: vec![7.0; n],
-                mode: vec![7; n],
-            }
-        }
-        fn outputs(&mut self) -> Outputs<'_> {
-            Outputs {
-                fx: &mut self.fx,
-                fy: &mut self.fy,
-                mz: Some(&mut self.mz),
-                adhesion_limit: Some(&mut self.a),
-                transition_limit: Some(&mut self.s),
-                mode: Some(&mut self.mode),
-            }
-        }
         /// Bit-exact comparison of slot `i` with `t` (NaN where `t` has no moment).
         fn assert_eq_at(&self, i: usize, t: &Traction) {
             assert_eq!(self.fx[i].to_bits(), t.fx.to_bits(), "fx at {i}");
@@ -993,7 +1000,7 @@ mod tests {
     ) -> Result<(), TestCaseError> {
         let mut b = Bufs::new(n);
         let summary = m
-            .evaluate_slices_with(inp, &mut b.outputs(), OnInvalid::Fill, isa)
+            .evaluate_slices_with(inp, &mut b.outputs(true), OnInvalid::Fill, isa)
             .unwrap();
         let mut invalid = 0;
         let mut first = None;
@@ -1020,7 +1027,7 @@ mod tests {
 
         // Stop: same as Fill up to the first invalid point, nothing written after.
         let mut c = Bufs::new(n);
-        let r = m.evaluate_slices_with(inp, &mut c.outputs(), OnInvalid::Stop, isa);
+        let r = m.evaluate_slices_with(inp, &mut c.outputs(true), OnInvalid::Stop, isa);
         match first {
             None => prop_assert_eq!(r, Ok(BatchSummary::default())),
             Some(p) => {
@@ -1037,7 +1044,7 @@ mod tests {
         // Chunked evaluation gives the same outputs and the same merged summary.
         let mut d = Bufs::new(n);
         let mut merged = BatchSummary::default();
-        for (start, mut chunk) in d.outputs().chunks(37) {
+        for (start, mut chunk) in d.outputs(true).chunks(37) {
             let sub = inp.range(start..start + chunk.len()).unwrap();
             let s = m
                 .evaluate_slices_with(&sub, &mut chunk, OnInvalid::Fill, isa)
@@ -1137,7 +1144,7 @@ mod tests {
         let one = [1000.0; 5];
         let inp = inputs(&sx, &al, &one, &one);
         let mut b = Bufs::new(5);
-        let r = m.evaluate_slices(&inp, &mut b.outputs(), OnInvalid::Fill);
+        let r = m.evaluate_slices(&inp, &mut b.outputs(true), OnInvalid::Fill);
         assert_eq!(
             r,
             Err(BatchError::LengthMismatch {
@@ -1171,7 +1178,7 @@ mod tests {
         let inp = inputs(&sx, &rest, &fz, &v);
         let mut b = Bufs::new(5);
         let s = m
-            .evaluate_slices(&inp, &mut b.outputs(), OnInvalid::Fill)
+            .evaluate_slices(&inp, &mut b.outputs(true), OnInvalid::Fill)
             .unwrap();
         assert_eq!(s.invalid, 2);
         let first = s.first_invalid.unwrap();
@@ -1187,7 +1194,7 @@ mod tests {
         b.assert_invalid_at(3);
         assert_eq!(b.mode[4], TractionMode::AdhesionSliding.code());
         let mut c = Bufs::new(5);
-        let r = m.evaluate_slices(&inp, &mut c.outputs(), OnInvalid::Stop);
+        let r = m.evaluate_slices(&inp, &mut c.outputs(true), OnInvalid::Stop);
         assert_eq!(r.map_err(|e| e.index()), Err(Some(1)));
         assert_eq!(c.fx[0], b.fx[0]);
         assert_eq!(&c.fx[1..], &[7.0; 4]);

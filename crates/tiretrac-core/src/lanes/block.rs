@@ -240,7 +240,7 @@ impl<M: Kernel + ?Sized, const N: usize, const MOMENT: bool> Block
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::batch::{Column, InvalidPoint, INVALID_MODE};
+    use crate::batch::{Bufs, Column, InvalidPoint, INVALID_MODE};
     use crate::kernel::Forces;
     use crate::{AnyModel, Error, OperatingPoint, Pressure, TireParams, MODEL_NAMES};
     use core::f64::consts::FRAC_PI_2;
@@ -334,38 +334,6 @@ mod tests {
             a
         } else {
             gcd(b, a % b)
-        }
-    }
-
-    struct Bufs {
-        fx: Vec<f64>,
-        fy: Vec<f64>,
-        mz: Vec<f64>,
-        a: Vec<f64>,
-        s: Vec<f64>,
-        mode: Vec<u8>,
-    }
-
-    impl Bufs {
-        fn new(n: usize) -> Self {
-            Self {
-                fx: vec![7.0; n],
-                fy: vec![7.0; n],
-                mz: vec![7.0; n],
-                a: vec![7.0; n],
-                s: vec![7.0; n],
-                mode: vec![7; n],
-            }
-        }
-        fn outputs(&mut self, moment: bool) -> Outputs<'_> {
-            Outputs {
-                fx: &mut self.fx,
-                fy: &mut self.fy,
-                mz: moment.then_some(&mut self.mz[..]),
-                adhesion_limit: Some(&mut self.a),
-                transition_limit: Some(&mut self.s),
-                mode: Some(&mut self.mode),
-            }
         }
     }
 
