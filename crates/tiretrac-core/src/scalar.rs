@@ -197,6 +197,34 @@ select_fields!(RegionForces { fx, fy, mz });
 select_fields!(TreadPoint { qx, qy, u, v });
 select_fields!(AdhesionLimit { fraction, stress });
 
+/// The `select` and `branch` of a [`Scalar`] whose mask is a plain `bool` (one point:
+/// `f64` and the dual numbers): an `if` on the mask, inlined so that the `f64` path
+/// compiles to the branch it replaces.
+macro_rules! bool_mask_methods {
+    () => {
+        #[inline(always)]
+        fn select(mask: bool, a: Self, b: Self) -> Self {
+            if mask {
+                a
+            } else {
+                b
+            }
+        }
+        #[inline(always)]
+        fn branch<R: Select<Self>>(
+            mask: bool,
+            then: impl FnOnce() -> R,
+            otherwise: impl FnOnce() -> R,
+        ) -> R {
+            if mask {
+                then()
+            } else {
+                otherwise()
+            }
+        }
+    };
+}
+
 impl Scalar for f64 {
     type Mask = bool;
 
@@ -224,26 +252,7 @@ impl Scalar for f64 {
     fn is_eq(self, other: Self) -> bool {
         self == other
     }
-    #[inline(always)]
-    fn select(mask: bool, a: Self, b: Self) -> Self {
-        if mask {
-            a
-        } else {
-            b
-        }
-    }
-    #[inline(always)]
-    fn branch<R: Select<Self>>(
-        mask: bool,
-        then: impl FnOnce() -> R,
-        otherwise: impl FnOnce() -> R,
-    ) -> R {
-        if mask {
-            then()
-        } else {
-            otherwise()
-        }
-    }
+    bool_mask_methods!();
     #[inline(always)]
     fn sqrt(self) -> Self {
         libm::sqrt(self)
@@ -303,26 +312,7 @@ mod dual {
         fn is_eq(self, other: Self) -> bool {
             self.re == other.re
         }
-        #[inline(always)]
-        fn select(mask: bool, a: Self, b: Self) -> Self {
-            if mask {
-                a
-            } else {
-                b
-            }
-        }
-        #[inline(always)]
-        fn branch<R: Select<Self>>(
-            mask: bool,
-            then: impl FnOnce() -> R,
-            otherwise: impl FnOnce() -> R,
-        ) -> R {
-            if mask {
-                then()
-            } else {
-                otherwise()
-            }
-        }
+        bool_mask_methods!();
         #[inline(always)]
         fn sqrt(self) -> Self {
             DualNum::sqrt(&self)
