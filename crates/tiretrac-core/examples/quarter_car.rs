@@ -101,7 +101,7 @@ fn run() -> Result<(), String> {
         {
             return Err(format!("t = {t:.3} s: non-finite state"));
         }
-        if n % 500 == 0 {
+        if n.is_multiple_of(500) {
             println!(
                 "{t:7.3} {v:9.4} {omega:9.3} {:9.5} {fx:10.2}",
                 step.state.sx

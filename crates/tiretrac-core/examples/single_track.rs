@@ -109,7 +109,7 @@ fn run() -> Result<(), String> {
         if ![vy, r, ay].iter().all(|x| x.is_finite()) {
             return Err(format!("t = {t:.3} s: non-finite state"));
         }
-        if n % 250 == 0 {
+        if n.is_multiple_of(250) {
             println!("{t:6.3} {r:12.6} {ay:12.5} {vy:10.5}");
         }
     }
