@@ -8,11 +8,13 @@
 //! target features (pulp's tokens, safe code), and the CPU's features pick one per call;
 //! without `std` the target's static features do.
 //!
-//! The kernels: HSRI-NBS-II/III, Goodyear and Sakai run the lane kernel of their one
-//! generic physics ([`lanes`](crate::lanes)), eight points at a time with AVX2 and
-//! AVX-512, four on the baseline, without the moment when no `mz` output is asked for.
-//! HSRI-NBS-I and model types outside the registry use the four-lane kernels here,
-//! built on [`wide`]'s `f64x4`:
+//! The kernels: every model of the registry runs the lane kernel of its one generic
+//! physics ([`lanes`](crate::lanes)) with AVX2 and AVX-512, eight points at a time,
+//! without the moment when no `mz` output is asked for; on the baseline HSRI-NBS-II/III,
+//! Goodyear and Sakai run it four points at a time. HSRI-NBS-I on the baseline and model
+//! types outside the registry use the four-lane kernels here, built on [`wide`]'s
+//! `f64x4` (which is compiled as SSE2 pairs and does not widen inside the AVX2 and
+//! AVX-512 functions):
 //! - [`SlipX4`]: the [`Slip`] state of four points, including the trigonometry
 //!   (`sin`/`cos` of the slip angle, [`sin_cos_half_pi`]: `wide`'s `sin_cos` algorithm
 //!   specialised to `|alpha| <= 90 deg`; `tan = sin/cos`)
@@ -114,9 +116,10 @@ pub(crate) fn has_avx512() -> bool {
 ///
 /// HSRI-NBS-II/III, Goodyear and Sakai: the lane kernel of the model's generic physics
 /// ([`evaluate_slices_lanes`]), without the moment when no `mz` output is asked for.
-/// HSRI-NBS-I: the hand-written four-lane closed form, measured cheaper than the
-/// generic lane kernel (callgrind, mixed grid: 171 against 227 instructions per point
-/// on the baseline, 170 against 200 with AVX2). Any other model type (one that is not a
+/// HSRI-NBS-I: on the baseline the hand-written four-lane closed form, measured cheaper
+/// than the generic lane kernel there (callgrind, mixed grid: 171 against 227
+/// instructions per point); with AVX2 and AVX-512 the lane kernel, 8 lanes (AVX2:
+/// 128.5 instructions per point against the hand-written kernel's 172.4). Any other model type (one that is not a
 /// [`Kernel`](crate::Kernel)): the generic four-lane kernel, the slip state of four
 /// points at once ([`SlipX4`]), then each lane's
 /// [`evaluate_unchecked`](TractionModel::evaluate_unchecked).
@@ -147,15 +150,25 @@ pub(crate) fn evaluate_slices_simd<M: TractionModel + 'static>(
 /// quantity.
 const LANES_AVX512: usize = 8;
 /// Points per vector in the AVX2 build: two `ymm` registers per quantity.
+///
+/// Sixteen lanes count fewer instructions (callgrind, mixed grid, instructions per point
+/// with 8 and 16 lanes: HSRI-NBS-I 128.5 / 96.7, HSRI-NBS-II 157.1 / 122.1, Goodyear
+/// 122.1 / 89.2, Sakai 120.9 / 89.5, HSRI-NBS-III 165.6 / 132.7; on the baseline
+/// HSRI-NBS-II 299.7 / 259.8, Goodyear 250.5 / 196.9, Sakai 242.5 / 197.4, HSRI-NBS-III
+/// 324.2 / 285.4), but the always-inlined sixteen-lane loop of every model overflows the
+/// 2 MiB stack of a test thread in an unoptimised build, so the widths stay 8 and 4.
 const LANES_AVX2: usize = 8;
 /// Points per vector in the baseline build: two SSE2 registers per quantity.
 const LANES_BASE: usize = 4;
 
 /// A batch loop of one model, for `N` lanes where the kernel has a choice (always
-/// inlined into the function of the instruction set it runs with).
+/// inlined into the function of the instruction set it runs with); `vector_isa`: the
+/// loop is compiled for AVX2 or AVX-512 (a constant at each call, so the choice it
+/// makes folds away).
 trait Batch {
     fn run<const N: usize>(
         &self,
+        vector_isa: bool,
         inputs: &Inputs<'_>,
         out: &mut Outputs<'_>,
         on_invalid: OnInvalid,
@@ -169,6 +182,7 @@ impl<M: crate::Kernel + ?Sized> Batch for LaneKernel<'_, M> {
     #[inline(always)]
     fn run<const N: usize>(
         &self,
+        _vector_isa: bool,
         inputs: &Inputs<'_>,
         out: &mut Outputs<'_>,
         on_invalid: OnInvalid,
@@ -177,18 +191,24 @@ impl<M: crate::Kernel + ?Sized> Batch for LaneKernel<'_, M> {
     }
 }
 
-/// HSRI-NBS-I's four-lane closed form.
+/// HSRI-NBS-I: its four-lane closed form on the baseline, the lane kernel in the
+/// AVX2 and AVX-512 builds (where `wide`'s SSE2 pairs of the closed form do not widen).
 struct HandNbs1<'m>(&'m HsriNbs1);
 
 impl Batch for HandNbs1<'_> {
     #[inline(always)]
     fn run<const N: usize>(
         &self,
+        vector_isa: bool,
         inputs: &Inputs<'_>,
         out: &mut Outputs<'_>,
         on_invalid: OnInvalid,
     ) -> Result<BatchSummary, BatchError> {
-        drive_block(inputs, out, on_invalid, Four(self.0, hsri_nbs_1_x4))
+        if vector_isa {
+            evaluate_slices_lanes::<HsriNbs1, N>(self.0, inputs, out, on_invalid)
+        } else {
+            drive_block(inputs, out, on_invalid, Four(self.0, hsri_nbs_1_x4))
+        }
     }
 }
 
@@ -199,6 +219,7 @@ impl<M: TractionModel + ?Sized> Batch for GenericFour<'_, M> {
     #[inline(always)]
     fn run<const N: usize>(
         &self,
+        _vector_isa: bool,
         inputs: &Inputs<'_>,
         out: &mut Outputs<'_>,
         on_invalid: OnInvalid,
@@ -243,7 +264,7 @@ fn with_isa<B: Batch>(
     }
     #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
     let _ = isa;
-    batch.run::<LANES_BASE>(inputs, out, on_invalid)
+    batch.run::<LANES_BASE>(false, inputs, out, on_invalid)
 }
 
 /// One batch loop as the operation of pulp's `vectorize`: a type whose `call` is
@@ -263,7 +284,8 @@ impl<B: Batch, const N: usize> pulp::NullaryFnOnce for Run<'_, '_, '_, B, N> {
 
     #[inline(always)]
     fn call(self) -> Self::Output {
-        self.batch.run::<N>(self.inputs, self.out, self.on_invalid)
+        self.batch
+            .run::<N>(true, self.inputs, self.out, self.on_invalid)
     }
 }
 
