@@ -119,8 +119,9 @@ pub(crate) fn has_avx512() -> bool {
 /// HSRI-NBS-I: on the baseline the hand-written four-lane closed form, measured cheaper
 /// than the generic lane kernel there (callgrind, mixed grid: 171 against 227
 /// instructions per point); with AVX2 and AVX-512 the lane kernel, 8 lanes (AVX2:
-/// 128.5 instructions per point against the hand-written kernel's 172.4). Any other model type (one that is not a
-/// [`Kernel`](crate::Kernel)): the generic four-lane kernel, the slip state of four
+/// 128.5 instructions per point against the hand-written kernel's 172.4). Any other
+/// model type (one that is not a [`Kernel`](crate::Kernel)): the generic four-lane
+/// kernel, the slip state of four
 /// points at once ([`SlipX4`]), then each lane's
 /// [`evaluate_unchecked`](TractionModel::evaluate_unchecked).
 #[inline]
@@ -148,6 +149,7 @@ pub(crate) fn evaluate_slices_simd<M: TractionModel + 'static>(
 
 /// Points per vector of the lane kernel in the AVX-512 build: one `zmm` register per
 /// quantity.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
 const LANES_AVX512: usize = 8;
 /// Points per vector in the AVX2 build: two `ymm` registers per quantity.
 ///
@@ -157,6 +159,7 @@ const LANES_AVX512: usize = 8;
 /// HSRI-NBS-II 299.7 / 259.8, Goodyear 250.5 / 196.9, Sakai 242.5 / 197.4, HSRI-NBS-III
 /// 324.2 / 285.4), but the always-inlined sixteen-lane loop of every model overflows the
 /// 2 MiB stack of a test thread in an unoptimised build, so the widths stay 8 and 4.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
 const LANES_AVX2: usize = 8;
 /// Points per vector in the baseline build: two SSE2 registers per quantity.
 const LANES_BASE: usize = 4;
