@@ -8,7 +8,8 @@
 //! concrete type, the kernel it detects), `slices_any` (the same through `AnyModel`),
 //! `scalar`, `simd`, `avx2`, `avx512` (the slice API through `AnyModel` with that
 //! kernel; fails when the CPU, as valgrind emulates it, lacks it: valgrind 3.19 has no
-//! AVX-512) and `generic` (a model type with no kernel of its own, detected kernel).
+//! AVX-512), `scalar_mz`, `simd_mz`, `avx2_mz`, `avx512_mz` (the same with an `mz`
+//! output) and `generic` (a model type with no kernel of its own, detected kernel).
 use std::hint::black_box;
 use std::process::ExitCode;
 use tiretrac_benches::{cycle, scenario_points, Floor, Generic, Soa, SCENARIOS};
@@ -34,6 +35,10 @@ const IMPLS: &[&str] = &[
     "simd",
     "avx2",
     "avx512",
+    "scalar_mz",
+    "simd_mz",
+    "avx2_mz",
+    "avx512_mz",
     "generic",
     "lanes4",
     "lanes8",
@@ -142,9 +147,9 @@ fn main() -> ExitCode {
         "floor_half_pi" => Floor::new(&tire).run_half_pi(
             &soa.sx, &soa.alpha, &soa.fz, &soa.v, &mut fx, &mut fy, &mut al,
         ),
-        "slices" => slices(&HsriNbs1::new(tire), &soa, &mut fx, &mut fy, &mut al, None),
-        "slices_any" => slices(&any, &soa, &mut fx, &mut fy, &mut al, None),
-        "generic" => slices(&Generic(any), &soa, &mut fx, &mut fy, &mut al, None),
+        "slices" => slices(&HsriNbs1::new(tire), &soa, &mut fx, &mut fy, &mut al, None, false),
+        "slices_any" => slices(&any, &soa, &mut fx, &mut fy, &mut al, None, false),
+        "generic" => slices(&Generic(any), &soa, &mut fx, &mut fy, &mut al, None, false),
         "lanes4" => lanes::<4>(&any, &soa, &mut fx, &mut fy, &mut al, false),
         "lanes8" => lanes::<8>(&any, &soa, &mut fx, &mut fy, &mut al, false),
         "lanes16" => lanes::<16>(&any, &soa, &mut fx, &mut fy, &mut al, false),
@@ -152,13 +157,14 @@ fn main() -> ExitCode {
         "lanes16_mz" => lanes::<16>(&any, &soa, &mut fx, &mut fy, &mut al, true),
         "lanes4_mz" => lanes::<4>(&any, &soa, &mut fx, &mut fy, &mut al, true),
         "lanes8_mz" => lanes::<8>(&any, &soa, &mut fx, &mut fy, &mut al, true),
-        name if Isa::from_name(name).is_some() => {
-            let isa = Isa::from_name(name).unwrap_or(Isa::Scalar);
+        name if Isa::from_name(name.trim_end_matches("_mz")).is_some() => {
+            let isa = Isa::from_name(name.trim_end_matches("_mz")).unwrap_or(Isa::Scalar);
             if !isa.is_available() {
                 eprintln!("this CPU (or valgrind's) cannot run the {isa} kernel");
                 return ExitCode::FAILURE;
             }
-            slices(&any, &soa, &mut fx, &mut fy, &mut al, Some(isa));
+            let moment = name.ends_with("_mz");
+            slices(&any, &soa, &mut fx, &mut fy, &mut al, Some(isa), moment);
         }
         _ => {
             eprintln!("unknown impl {what}");
@@ -171,8 +177,8 @@ fn main() -> ExitCode {
     ExitCode::SUCCESS
 }
 
-/// The slice API with the outputs the floor writes plus the mode codes, with the
-/// kernel `isa` (`None`: the one `evaluate_slices` detects).
+/// The slice API with the outputs the floor writes plus the mode codes (and `mz` with
+/// `moment`), with the kernel `isa` (`None`: the one `evaluate_slices` detects).
 #[inline(never)]
 fn slices<M: TractionModel + 'static>(
     m: &M,
@@ -181,6 +187,7 @@ fn slices<M: TractionModel + 'static>(
     fy: &mut [f64],
     al: &mut [f64],
     isa: Option<Isa>,
+    moment: bool,
 ) {
     let inputs = Inputs {
         sx: Column::Slice(&soa.sx),
@@ -189,15 +196,19 @@ fn slices<M: TractionModel + 'static>(
         v: Column::Slice(&soa.v),
     };
     let mut mode = vec![0u8; fx.len()];
+    let mut mz = vec![0.0; fx.len()];
     let mut out = Outputs::new(fx, fy);
     out.adhesion_limit = Some(al);
     out.mode = Some(&mut mode);
+    if moment {
+        out.mz = Some(&mut mz);
+    }
     let r = match isa {
         None => m.evaluate_slices(&inputs, &mut out, OnInvalid::Fill),
         Some(isa) => m.evaluate_slices_with(&inputs, &mut out, OnInvalid::Fill, isa),
     };
     let _ = black_box(r);
-    black_box(&mode);
+    black_box((&mode, &mz));
 }
 
 /// The lane kernel at width `N` (compiled for this binary's target features) for the
