@@ -7,7 +7,7 @@
 //!   (throughput in evaluations);
 //!   `scalar/<model>:concrete/...` the same through the concrete type (no dispatch);
 //!   `scalar/floor/...` the hand-written closed form.
-//! - `batch/<n>/<model>[:concrete|:generic_simd]/<kernel>`: `n` = 1e3 and 1e6 mixed points
+//! - `batch/<n>/<model>[:concrete|:generic]/<kernel>`: `n` = 1e3 and 1e6 mixed points
 //!   through the slice API with every kernel the CPU runs (`Isa::available`: `scalar`,
 //!   `simd`, `avx2`, `avx512`), through `AnyModel` and the concrete types;
 //!   `batch/<n>/hsri_nbs_1:baselines/...` the floor and `traction_into`.
@@ -190,8 +190,9 @@ fn batch(c: &mut Criterion) {
         for name in MODEL_NAMES {
             if let Some(any) = AnyModel::from_name(name, tire()) {
                 batch_group(c, name, &any, n);
-                // The generic SIMD path (vector slip state, scalar regions) for every model.
-                batch_group(c, &format!("{name}:generic_simd"), &Generic(any), n);
+                // A model type outside the registry (the scalar block kernel whatever the
+                // kernel asked for).
+                batch_group(c, &format!("{name}:generic"), &Generic(any), n);
             }
         }
         // Concrete types: one line per model.

@@ -147,7 +147,15 @@ fn main() -> ExitCode {
         "floor_half_pi" => Floor::new(&tire).run_half_pi(
             &soa.sx, &soa.alpha, &soa.fz, &soa.v, &mut fx, &mut fy, &mut al,
         ),
-        "slices" => slices(&HsriNbs1::new(tire), &soa, &mut fx, &mut fy, &mut al, None, false),
+        "slices" => slices(
+            &HsriNbs1::new(tire),
+            &soa,
+            &mut fx,
+            &mut fy,
+            &mut al,
+            None,
+            false,
+        ),
         "slices_any" => slices(&any, &soa, &mut fx, &mut fy, &mut al, None, false),
         "generic" => slices(&Generic(any), &soa, &mut fx, &mut fy, &mut al, None, false),
         "lanes4" => lanes::<4>(&any, &soa, &mut fx, &mut fy, &mut al, false),

@@ -65,6 +65,16 @@ pub const INVALID_MODE: u8 = 255;
 /// Number of points staged and evaluated per block (a multiple of every SIMD width used).
 pub const BLOCK: usize = 64;
 
+/// Stack, in bytes, that one slice call ([`EvaluateSlices::evaluate_slices_with`], any
+/// model of the registry, any kernel, with or without `mz`, valid and invalid points)
+/// needs at most in an unoptimised (debug) build: 1 MiB, half the default stack of a
+/// spawned thread (tested on a thread with exactly this stack; measured: more than
+/// 512 KiB, at most 640 KiB). An optimised build needs a small fraction of it. The
+/// deepest frame is the sixteen-lane loop of HSRI-NBS-III with the moment: without
+/// optimisation every temporary of its always-inlined arithmetic keeps a stack slot of
+/// its own (about 540 KB).
+pub const STACK_BUDGET: usize = 1 << 20;
+
 /// One input quantity for all the points of a batch.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Column<'a> {

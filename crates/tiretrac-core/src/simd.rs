@@ -2,28 +2,27 @@
 //! run-time choice of instruction set ([`Isa`]).
 //!
 //! [`EvaluateSlices::evaluate_slices`](crate::EvaluateSlices::evaluate_slices) runs the
-//! kernel of [`Isa::detected`]: with `std` on x86-64 the whole batch loop is compiled
-//! three times, for the target's baseline ([`Isa::Simd`]), for AVX2/FMA
-//! ([`Isa::Avx2`]) and for AVX-512 ([`Isa::Avx512`]), inside functions with those
-//! target features (pulp's tokens, safe code), and the CPU's features pick one per call;
-//! without `std` the target's static features do.
+//! kernel of [`Isa::detected`]: with `std` on x86-64 the batch loop of every model of
+//! the registry is compiled three times, for the target's baseline ([`Isa::Simd`]), for
+//! AVX2/FMA ([`Isa::Avx2`]) and for AVX-512 ([`Isa::Avx512`]), inside functions with
+//! those target features (pulp's tokens, safe code), and the CPU's features pick one per
+//! call; without `std` the target's static features do.
 //!
-//! The kernels: every model of the registry runs the lane kernel of its one generic
-//! physics ([`lanes`](crate::lanes)) with AVX2 and AVX-512, eight points at a time,
-//! without the moment when no `mz` output is asked for; on the baseline HSRI-NBS-II/III,
-//! Goodyear and Sakai run it four points at a time. HSRI-NBS-I on the baseline and model
-//! types outside the registry use the four-lane kernels here, built on [`wide`]'s
-//! `f64x4` (which is compiled as SSE2 pairs and does not widen inside the AVX2 and
-//! AVX-512 functions):
-//! - [`SlipX4`]: the [`Slip`] state of four points, including the trigonometry
-//!   (`sin`/`cos` of the slip angle, [`sin_cos_half_pi`]: `wide`'s `sin_cos` algorithm
-//!   specialised to `|alpha| <= 90 deg`; `tan = sin/cos`)
-//!   and the two unit vectors. Any model reuses it through
-//!   [`TractionModel::evaluate_unchecked`]: the generic path (a model type without a
-//!   kernel of its own) computes the slip state of four points at once, then evaluates
-//!   each point's regions with the model's scalar kernel.
-//! - A full `f64x4` kernel for HSRI-NBS-I (its closed form is short enough to vectorise
-//!   whole: domain check, friction, adhesion limit, both regions and the mode).
+//! The kernel is the lane kernel of the model's one generic physics
+//! ([`lanes`](crate::lanes)), [`WIDTH`] points at a time, without the moment when no
+//! `mz` output is asked for; on the baseline HSRI-NBS-I runs instead its hand-written
+//! four-lane closed form on [`wide`]'s `f64x4` ([`SlipX4`]: the [`Slip`] state of four
+//! points, with the trigonometry [`sin_cos_half_pi`]), measured cheaper there. A model
+//! type outside the registry (one that is not one of the five [`Kernel`]s) runs the
+//! scalar block kernel.
+//!
+//! # Stack
+//! In an unoptimised build every temporary of an always-inlined function keeps a stack
+//! slot of its own in the function it is inlined into. So each lane loop is a function
+//! of its own per model, instruction set and moment choice (not one function holding
+//! every model's loops): the deepest slice call stays within
+//! [`STACK_BUDGET`](crate::batch::STACK_BUDGET) in a debug build (tested on a thread
+//! with that stack, for every model and kernel).
 //!
 //! # Accuracy
 //! Every operation is the scalar path's, in the same order (IEEE division and square
@@ -40,25 +39,29 @@ use wide::f64x4;
 use core::any::Any;
 
 use crate::batch::{
-    drive_block, BatchSummary, Block, Inputs, Isa, OnInvalid, Outputs, Staged, StagedOut, BLOCK,
+    drive_block, evaluate_slices_scalar, BatchSummary, Block, Inputs, Isa, OnInvalid, Outputs,
+    Staged, StagedOut, BLOCK,
 };
 use crate::error::BatchError;
-use crate::lanes::evaluate_slices_lanes;
+use crate::kernel::Kernel;
+use crate::lanes::LaneBlocks;
 use crate::model::{overflow, TractionModel};
 use crate::models::{Goodyear, HsriNbs1, HsriNbs2, HsriNbs3, Sakai};
-use crate::operating::OperatingPoint;
 use crate::params::TireParams;
 use crate::slip::{Slip, DP1, DP2, DP3, P_COS, P_SIN, SAFE_MAX, SAFE_MIN};
-use crate::traction::{Traction, TractionMode};
+use crate::traction::TractionMode;
 use crate::MAX_MAGNITUDE;
 
-/// Lanes per SIMD vector.
+/// Points per vector of the lane kernel, in every build (baseline, AVX2, AVX-512).
+pub const WIDTH: usize = 16;
+
+/// Lanes per vector of the four-lane HSRI-NBS-I kernel (`f64x4`).
 pub const LANES: usize = 4;
 
 /// Documented agreement of the SIMD path with the scalar path: `|F_simd - F| <=
 /// FORCE_TOLERANCE * Fz` for `Fx`, `Fy` (and `Mz / L`). Since both use the same
-/// trigonometry ([`sin_cos_half_pi`]) the observed difference is zero; the bound is what
-/// is guaranteed.
+/// operations and trigonometry the observed difference is zero; the bound is what is
+/// guaranteed.
 pub const FORCE_TOLERANCE: f64 = 1e-13;
 
 /// Documented agreement of the adhesion and transition limit fractions (`0..=1`).
@@ -107,23 +110,32 @@ pub(crate) fn has_avx512() -> bool {
     }
 }
 
+/// One slice call: its inputs, its outputs and its policy.
+struct Call<'a, 'i, 'o> {
+    inputs: &'a Inputs<'i>,
+    out: &'a mut Outputs<'o>,
+    on_invalid: OnInvalid,
+}
+
+impl Call<'_, '_, '_> {
+    /// The call through the lane kernel of `model`, [`WIDTH`] points at a time, with
+    /// or without the moment (always inlined: compiled for the instruction set of the
+    /// function it runs in).
+    #[inline(always)]
+    fn lanes<M: Kernel + ?Sized, const MOMENT: bool>(
+        self,
+        model: &M,
+    ) -> Result<BatchSummary, BatchError> {
+        let blocks = LaneBlocks::<M, WIDTH, MOMENT>(model);
+        drive_block(self.inputs, self.out, self.on_invalid, blocks)
+    }
+}
+
 /// The data-parallel slice API of `model` with the kernel `isa` (one of the SIMD ones,
-/// available: see [`Isa::or_narrower`]): the model's kind of kernel is chosen first
-/// (one function per model and instruction set), then with `std` on x86-64 the whole
-/// batch loop runs inside a function compiled for `isa`'s instruction set (pulp's
-/// token `vectorize`), so that every inlined operation of the kernel uses it; elsewhere
-/// the loop as compiled for the target.
-///
-/// HSRI-NBS-II/III, Goodyear and Sakai: the lane kernel of the model's generic physics
-/// ([`evaluate_slices_lanes`]), without the moment when no `mz` output is asked for.
-/// HSRI-NBS-I: on the baseline the hand-written four-lane closed form, measured cheaper
-/// than the generic lane kernel there (callgrind, mixed grid: 171 against 227
-/// instructions per point); with AVX2 and AVX-512 the lane kernel, 8 lanes (AVX2:
-/// 128.5 instructions per point against the hand-written kernel's 172.4). Any other
-/// model type (one that is not a [`Kernel`](crate::Kernel)): the generic four-lane
-/// kernel, the slip state of four
-/// points at once ([`SlipX4`]), then each lane's
-/// [`evaluate_unchecked`](TractionModel::evaluate_unchecked).
+/// available: see [`Isa::or_narrower`]): the lane kernel of a model of the registry,
+/// with the moment only when an `mz` output is asked for, in a function compiled for
+/// `isa` (with `std` on x86-64; the target's own features otherwise); HSRI-NBS-I on the
+/// baseline: its four-lane closed form. Any other model type: the scalar block kernel.
 #[inline]
 pub(crate) fn evaluate_slices_simd<M: TractionModel + 'static>(
     model: &M,
@@ -133,189 +145,86 @@ pub(crate) fn evaluate_slices_simd<M: TractionModel + 'static>(
     isa: Isa,
 ) -> Result<BatchSummary, BatchError> {
     let any = model as &dyn Any;
-    if let Some(m) = any.downcast_ref::<HsriNbs1>() {
-        return with_isa(HandNbs1(m), inputs, out, on_invalid, isa);
+    if let (Some(m), Isa::Simd) = (any.downcast_ref::<HsriNbs1>(), isa) {
+        // Baseline: the hand-written closed form (callgrind, mixed grid, instructions
+        // per point: 168.5 against 207-211 for the lane kernel at 16 lanes).
+        return drive_block(inputs, out, on_invalid, HandNbs1(m));
     }
+    let moment = out.mz.is_some();
+    let call = Call {
+        inputs,
+        out,
+        on_invalid,
+    };
     macro_rules! registry {
         ($($t:ty),*) => {$(
             if let Some(m) = any.downcast_ref::<$t>() {
-                return with_isa(LaneKernel(m), inputs, out, on_invalid, isa);
+                return if moment {
+                    with_isa::<$t, true>(m, call, isa)
+                } else {
+                    with_isa::<$t, false>(m, call, isa)
+                };
             }
         )*};
     }
-    registry!(HsriNbs2, Goodyear, Sakai, HsriNbs3);
-    with_isa(GenericFour(model), inputs, out, on_invalid, isa)
+    registry!(HsriNbs1, HsriNbs2, Goodyear, Sakai, HsriNbs3);
+    evaluate_slices_scalar(model, call.inputs, call.out, call.on_invalid)
 }
 
-/// Points per vector of the lane kernel in the AVX-512 build: one `zmm` register per
-/// quantity.
-#[cfg(all(feature = "std", target_arch = "x86_64"))]
-const LANES_AVX512: usize = 8;
-/// Points per vector in the AVX2 build: two `ymm` registers per quantity.
-///
-/// Sixteen lanes count fewer instructions (callgrind, mixed grid, instructions per point
-/// with 8 and 16 lanes: HSRI-NBS-I 128.5 / 96.7, HSRI-NBS-II 157.1 / 122.1, Goodyear
-/// 122.1 / 89.2, Sakai 120.9 / 89.5, HSRI-NBS-III 165.6 / 132.7; on the baseline
-/// HSRI-NBS-II 299.7 / 259.8, Goodyear 250.5 / 196.9, Sakai 242.5 / 197.4, HSRI-NBS-III
-/// 324.2 / 285.4), but the always-inlined sixteen-lane loop of every model overflows the
-/// 2 MiB stack of a test thread in an unoptimised build, so the widths stay 8 and 4.
-#[cfg(all(feature = "std", target_arch = "x86_64"))]
-const LANES_AVX2: usize = 8;
-/// Points per vector in the baseline build: two SSE2 registers per quantity.
-const LANES_BASE: usize = 4;
-
-/// A batch loop of one model, for `N` lanes where the kernel has a choice (always
-/// inlined into the function of the instruction set it runs with); `vector_isa`: the
-/// loop is compiled for AVX2 or AVX-512 (a constant at each call, so the choice it
-/// makes folds away).
-trait Batch {
-    fn run<const N: usize>(
-        &self,
-        vector_isa: bool,
-        inputs: &Inputs<'_>,
-        out: &mut Outputs<'_>,
-        on_invalid: OnInvalid,
-    ) -> Result<BatchSummary, BatchError>;
-}
-
-/// The lane kernel of a model of the registry.
-struct LaneKernel<'m, M: ?Sized>(&'m M);
-
-impl<M: crate::Kernel + ?Sized> Batch for LaneKernel<'_, M> {
-    #[inline(always)]
-    fn run<const N: usize>(
-        &self,
-        _vector_isa: bool,
-        inputs: &Inputs<'_>,
-        out: &mut Outputs<'_>,
-        on_invalid: OnInvalid,
-    ) -> Result<BatchSummary, BatchError> {
-        evaluate_slices_lanes::<M, N>(self.0, inputs, out, on_invalid)
-    }
-}
-
-/// HSRI-NBS-I: its four-lane closed form on the baseline, the lane kernel in the
-/// AVX2 and AVX-512 builds (where `wide`'s SSE2 pairs of the closed form do not widen).
-struct HandNbs1<'m>(&'m HsriNbs1);
-
-impl Batch for HandNbs1<'_> {
-    #[inline(always)]
-    fn run<const N: usize>(
-        &self,
-        vector_isa: bool,
-        inputs: &Inputs<'_>,
-        out: &mut Outputs<'_>,
-        on_invalid: OnInvalid,
-    ) -> Result<BatchSummary, BatchError> {
-        if vector_isa {
-            evaluate_slices_lanes::<HsriNbs1, N>(self.0, inputs, out, on_invalid)
-        } else {
-            drive_block(inputs, out, on_invalid, Four(self.0, hsri_nbs_1_x4))
-        }
-    }
-}
-
-/// The generic four-lane kernel of any model type.
-struct GenericFour<'m, M: ?Sized>(&'m M);
-
-impl<M: TractionModel + ?Sized> Batch for GenericFour<'_, M> {
-    #[inline(always)]
-    fn run<const N: usize>(
-        &self,
-        _vector_isa: bool,
-        inputs: &Inputs<'_>,
-        out: &mut Outputs<'_>,
-        on_invalid: OnInvalid,
-    ) -> Result<BatchSummary, BatchError> {
-        evaluate_slices_generic_simd(self.0, inputs, out, on_invalid)
-    }
-}
-
-/// `batch` compiled for `isa` (with `std` on x86-64; the target's own features
-/// otherwise).
-#[inline(always)]
-fn with_isa<B: Batch>(
-    batch: B,
-    inputs: &Inputs<'_>,
-    out: &mut Outputs<'_>,
-    on_invalid: OnInvalid,
+/// `call` through the lane kernel of `model`, compiled for `isa` (with `std` on x86-64:
+/// the function pulp's token `vectorize` runs; the target's own features otherwise).
+/// A function of its own per model and moment choice, and so is each instruction
+/// set's loop (see the [module documentation](self) on the stack).
+#[inline(never)]
+fn with_isa<M: Kernel, const MOMENT: bool>(
+    model: &M,
+    call: Call<'_, '_, '_>,
     isa: Isa,
 ) -> Result<BatchSummary, BatchError> {
     #[cfg(all(feature = "std", target_arch = "x86_64"))]
     match isa {
         Isa::Avx512 => {
             if let Some(token) = pulp::x86::V4::try_new() {
-                return token.vectorize(Run::<B, LANES_AVX512> {
-                    batch: &batch,
-                    inputs,
-                    out,
-                    on_invalid,
-                });
+                return token.vectorize(Run::<M, MOMENT> { model, call });
             }
         }
         Isa::Avx2 => {
             if let Some(token) = pulp::x86::V3::try_new() {
-                return token.vectorize(Run::<B, LANES_AVX2> {
-                    batch: &batch,
-                    inputs,
-                    out,
-                    on_invalid,
-                });
+                return token.vectorize(Run::<M, MOMENT> { model, call });
             }
         }
         _ => {}
     }
     #[cfg(not(all(feature = "std", target_arch = "x86_64")))]
     let _ = isa;
-    batch.run::<LANES_BASE>(false, inputs, out, on_invalid)
+    baseline::<M, MOMENT>(model, call)
 }
 
-/// One batch loop as the operation of pulp's `vectorize`: a type whose `call` is
-/// always inlined into the `#[target_feature]` function (a closure's body could stay a
+/// The lane loop compiled for the target's own features.
+#[inline(never)]
+fn baseline<M: Kernel, const MOMENT: bool>(
+    model: &M,
+    call: Call<'_, '_, '_>,
+) -> Result<BatchSummary, BatchError> {
+    call.lanes::<M, MOMENT>(model)
+}
+
+/// One lane loop as the operation of pulp's `vectorize`: a type whose `call` is always
+/// inlined into the `#[target_feature]` function (a closure's body could stay a
 /// function of its own, compiled without those features).
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
-struct Run<'a, 'i, 'o, B, const N: usize> {
-    batch: &'a B,
-    inputs: &'a Inputs<'i>,
-    out: &'a mut Outputs<'o>,
-    on_invalid: OnInvalid,
+struct Run<'a, 'i, 'o, M, const MOMENT: bool> {
+    model: &'a M,
+    call: Call<'a, 'i, 'o>,
 }
 
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
-impl<B: Batch, const N: usize> pulp::NullaryFnOnce for Run<'_, '_, '_, B, N> {
+impl<M: Kernel, const MOMENT: bool> pulp::NullaryFnOnce for Run<'_, '_, '_, M, MOMENT> {
     type Output = Result<BatchSummary, BatchError>;
 
     #[inline(always)]
     fn call(self) -> Self::Output {
-        self.batch
-            .run::<N>(true, self.inputs, self.out, self.on_invalid)
-    }
-}
-
-/// The generic SIMD path for any model: the slip state ([`SlipX4`], including the
-/// trigonometry) four points at a time, then each lane's
-/// [`evaluate_unchecked`](TractionModel::evaluate_unchecked). What the data-parallel
-/// slice API runs for a model without a kernel of its own.
-pub(crate) fn evaluate_slices_generic_simd<M: TractionModel + ?Sized>(
-    model: &M,
-    inputs: &Inputs<'_>,
-    out: &mut Outputs<'_>,
-    on_invalid: OnInvalid,
-) -> Result<BatchSummary, BatchError> {
-    drive_block(inputs, out, on_invalid, Four(model, generic_kernel::<M>))
-}
-
-/// [`simd_block`] of `model` with a four-lane kernel.
-struct Four<'m, M: ?Sized, K>(&'m M, K);
-
-impl<M, K> Block for Four<'_, M, K>
-where
-    M: TractionModel + ?Sized,
-    K: Fn(&M, f64x4, f64x4, f64x4, f64x4) -> Lanes4,
-{
-    #[inline(always)]
-    fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut) {
-        simd_block(self.0, staged, m, results, &self.1);
+        self.call.lanes::<M, MOMENT>(self.model)
     }
 }
 
@@ -490,7 +399,7 @@ struct Lanes4 {
     valid: u32,
 }
 
-/// Lanes inside the common domain (the vector form of [`OperatingPoint::check`]'s fast
+/// Lanes inside the common domain (the vector form of [`OperatingPoint::check`](crate::OperatingPoint::check)'s fast
 /// path; the error of an invalid lane comes from the scalar check).
 #[inline(always)]
 fn domain_mask(sx: f64x4, alpha: f64x4, fz: f64x4, v: f64x4) -> u32 {
@@ -565,60 +474,6 @@ where
                 results.fail(k, overflow(model.name()));
             }
         }
-    }
-}
-
-/// The generic four-lane kernel: vector slip state, each lane's scalar kernel. A lane
-/// outside the domain, off the ground or failing inside the model is left invalid for
-/// [`simd_block`] (which takes it through the scalar path).
-#[inline(always)]
-fn generic_kernel<M: TractionModel + ?Sized>(
-    model: &M,
-    sx: f64x4,
-    alpha: f64x4,
-    fz: f64x4,
-    v: f64x4,
-) -> Lanes4 {
-    let in_domain = domain_mask(sx, alpha, fz, v);
-    let slip = SlipX4::new(sx, alpha, model.tire());
-    let (sx, alpha, fz, v) = (sx.to_array(), alpha.to_array(), fz.to_array(), v.to_array());
-    let mut out = [f64::NAN; 5].map(|x| [x; LANES]);
-    let mut mode = [crate::batch::INVALID_MODE; LANES];
-    let mut valid = 0;
-    for i in 0..LANES {
-        if in_domain & (1 << i) == 0 {
-            continue;
-        }
-        let op = OperatingPoint::new(sx[i], alpha[i], fz[i], v[i]);
-        let r = if op.fz == 0.0 {
-            Ok(Traction::no_contact(model.has_aligning_moment()))
-        } else {
-            model.evaluate_unchecked(&op, &slip.lane(i))
-        };
-        if let Ok(t) = r {
-            let values = [
-                t.fx,
-                t.fy,
-                t.mz.unwrap_or(f64::NAN),
-                t.adhesion_limit,
-                t.transition_limit,
-            ];
-            for (o, x) in out.iter_mut().zip(values) {
-                o[i] = x;
-            }
-            mode[i] = t.mode.code();
-            valid |= 1 << i;
-        }
-    }
-    let [fx, fy, mz, a, s] = out.map(f64x4::new);
-    Lanes4 {
-        fx,
-        fy,
-        mz,
-        adhesion_limit: a,
-        transition_limit: s,
-        mode,
-        valid,
     }
 }
 
@@ -702,12 +557,23 @@ fn hsri_nbs_1_lanes(
     }
 }
 
+/// The block kernel of HSRI-NBS-I's four-lane closed form.
+struct HandNbs1<'m>(&'m HsriNbs1);
+
+impl Block for HandNbs1<'_> {
+    #[inline(always)]
+    fn block(&mut self, staged: &Staged, m: usize, results: &mut StagedOut) {
+        simd_block(self.0, staged, m, results, hsri_nbs_1_x4);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::batch::{Column, EvaluateSlices, InvalidPoint};
+    use crate::slip::Slip;
     use crate::traction::Traction;
-    use crate::AnyModel;
+    use crate::{AnyModel, OperatingPoint, TireParams};
     use core::f64::consts::FRAC_PI_2;
     use proptest::prelude::*;
 
@@ -844,7 +710,7 @@ mod tests {
         HsriNbs1::new(TireParams::fr70_14())
     }
 
-    /// Any model on the generic SIMD path (a type without a kernel of its own).
+    /// Any model as a type outside the registry.
     struct Generic<M>(M);
     impl<M: TractionModel> TractionModel for Generic<M> {
         fn name(&self) -> &'static str {
@@ -982,11 +848,10 @@ mod tests {
 
         #[test]
         fn generic_driver_matches_scalar(pts in points()) {
-            // The generic path (vector slip state, scalar regions), as a new model uses it.
+            // A model type outside the registry (the scalar block kernel under every
+            // kernel choice), as a new model uses it, and the registry through `AnyModel`.
             compare(&Generic(model()), &pts);
             compare(&AnyModel::HsriNbs1(model()), &pts);
-            // The generic path on the other models (which themselves take the scalar
-            // slice kernel).
             let tire = TireParams::fr70_14();
             compare(&Generic(HsriNbs2::new(tire)), &pts);
             compare(&Generic(HsriNbs3::new(tire)), &pts);

@@ -35,9 +35,9 @@
 mod block;
 
 pub use block::evaluate_slices_lanes;
-// The runtime-dispatched kernels of the slice API call it.
-#[allow(unused_imports)]
-pub(crate) use block::lane_block;
+// The runtime-dispatched kernels of the slice API run it.
+#[cfg(feature = "simd")]
+pub(crate) use block::LaneBlocks;
 
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
@@ -158,7 +158,7 @@ fn sqrt_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
     let mut pairs = r.chunks_exact_mut(2);
     for p in &mut pairs {
         if let [a, b] = p {
-            [*a, *b] = wide::f64x2::new([*a, *b]).sqrt().to_array();
+            [*a, *b] = wide::f64x2::from([*a, *b]).sqrt().to_array();
         }
     }
     for a in pairs.into_remainder() {

@@ -1,0 +1,96 @@
+//! Every kernel of the slice API runs within [`STACK_BUDGET`]: every model of the
+//! registry (Goodyear with both pressures), every kernel this CPU runs, with and without
+//! the moment, under both policies, on points of every kind (valid, off the ground,
+//! outside the domain, beyond the floating-point range), on a thread whose stack is
+//! exactly the budget. Meaningful in the unoptimised build `cargo test` makes, where the
+//! frames are largest; a stack overflow aborts the test binary.
+
+use tiretrac_core::batch::{Column, EvaluateSlices, Inputs, OnInvalid, Outputs, STACK_BUDGET};
+use tiretrac_core::{AnyModel, Goodyear, Isa, Pressure, TireData, TireParams, MODEL_NAMES};
+
+/// Every model of the registry on `tire`, Goodyear also with uniform pressure.
+fn models(tire: TireParams) -> Vec<AnyModel> {
+    let mut v: Vec<AnyModel> = MODEL_NAMES
+        .iter()
+        .filter_map(|n| AnyModel::from_name(n, tire))
+        .collect();
+    v.push(AnyModel::Goodyear(Goodyear::with_pressure(
+        tire,
+        Pressure::Uniform,
+    )));
+    v
+}
+
+/// A tire on which some points overflow (huge contact, laterally very soft tread).
+fn extreme() -> TireParams {
+    TireParams::new(TireData {
+        contact_length: 1e100,
+        carcass_stiffness_x: 1000.0,
+        carcass_stiffness_y: 500.0,
+        braking_stiffness: 1e100,
+        cornering_stiffness: 1e-100,
+        static_friction: 1e-40,
+        speed_sensitivity: 0.0,
+        sliding_friction_x: 0.9,
+        sliding_friction_y: 0.9,
+    })
+    .unwrap()
+}
+
+fn every_call() -> usize {
+    let n = 200;
+    let sx: Vec<f64> = (0..n).map(|i| -2.0 + 3.0 * i as f64 / n as f64).collect();
+    let mut alpha: Vec<f64> = (0..n)
+        .map(|i| 1.4 * ((i * 37) % n) as f64 / n as f64 - 0.7)
+        .collect();
+    let mut fz: Vec<f64> = (0..n).map(|i| 500.0 + 10.0 * i as f64).collect();
+    (fz[3], fz[70], fz[140]) = (0.0, 0.0, 1e100);
+    (alpha[5], alpha[99]) = (f64::NAN, 2.0);
+    let inputs = Inputs {
+        sx: Column::Slice(&sx),
+        alpha: Column::Slice(&alpha),
+        fz: Column::Slice(&fz),
+        v: Column::Scalar(20.0),
+    };
+    let mut calls = 0;
+    for tire in [TireParams::fr70_14(), extreme()] {
+        for m in models(tire) {
+            for isa in Isa::available() {
+                for moment in [false, true] {
+                    for policy in [OnInvalid::Fill, OnInvalid::Stop] {
+                        let (mut fx, mut fy, mut mz) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+                        let (mut a, mut s, mut mode) = (vec![0.0; n], vec![0.0; n], vec![0; n]);
+                        let mut out = Outputs {
+                            fx: &mut fx,
+                            fy: &mut fy,
+                            mz: moment.then_some(&mut mz[..]),
+                            adhesion_limit: Some(&mut a),
+                            transition_limit: Some(&mut s),
+                            mode: Some(&mut mode),
+                        };
+                        let r = m.evaluate_slices_with(&inputs, &mut out, policy, isa);
+                        assert_eq!(r.is_ok(), policy == OnInvalid::Fill);
+                        calls += 1;
+                    }
+                }
+            }
+        }
+    }
+    calls
+}
+
+#[test]
+fn every_kernel_runs_within_the_stack_budget() {
+    let calls = std::thread::Builder::new()
+        .stack_size(
+            std::env::var("STACK_PROBE")
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(STACK_BUDGET),
+        )
+        .spawn(every_call)
+        .unwrap()
+        .join()
+        .unwrap();
+    assert!(calls >= 2 * 6 * 2 * 2 * Isa::available().count());
+}
