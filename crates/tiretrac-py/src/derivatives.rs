@@ -2,7 +2,6 @@
 //! dual numbers) of `fx`, `fy`, `mz` with respect to the operating point and every tire
 //! parameter, over broadcast arrays of operating points.
 
-use numpy::ndarray::ArrayViewD;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
@@ -12,7 +11,7 @@ use tiretrac_core::{OperatingPoint, TractionModel};
 
 use crate::engine::Kernel;
 use crate::error::CoreError;
-use crate::inputs::{as_f64_array, broadcast, broadcast_shape, read};
+use crate::inputs::ArrayInputs;
 
 /// The derivatives of `model` at the broadcast operating points: a dict
 /// `{output: {input or parameter: float64 array of the broadcast shape}}`.
@@ -32,26 +31,8 @@ pub fn derivatives<'py>(
              the contact-patch engine",
         ));
     };
-    let mut arrays = Vec::with_capacity(4);
-    for (name, ob) in args {
-        arrays.push(as_f64_array(name, ob)?);
-    }
-    let mut guards = Vec::with_capacity(4);
-    for ((name, _), array) in args.iter().zip(&arrays) {
-        guards.push(read(name, array)?);
-    }
-    let views: Vec<ArrayViewD<'_, f64>> = guards.iter().map(|g| g.as_array()).collect();
-    let named: Vec<(&str, &[usize])> = args
-        .iter()
-        .zip(&views)
-        .map(|((name, _), view)| (*name, view.shape()))
-        .collect();
-    let shape = broadcast_shape(&named)?;
-    let mut b = Vec::with_capacity(4);
-    for view in &views {
-        b.push(broadcast(view, &shape)?);
-    }
-    let n: usize = shape.iter().product();
+    let inputs = ArrayInputs::new(args)?;
+    let n = inputs.len();
     let outputs: &[&str] = if m.has_aligning_moment() {
         &["fx", "fy", "mz"]
     } else {
@@ -59,32 +40,31 @@ pub fn derivatives<'py>(
     };
     let columns = Input::ALL.len() + Param::ALL.len();
     let mut values = vec![vec![0.0; n]; outputs.len() * columns];
-    let points = b[0]
-        .iter()
-        .zip(b[1].iter())
-        .zip(b[2].iter())
-        .zip(b[3].iter());
-    for (i, (((&sx, &alpha), &fz), &v)) in points.enumerate() {
-        let op = OperatingPoint::new(sx, alpha, fz, v);
-        let (_, d) = m
-            .evaluate_with_derivatives(&op)
-            .map_err(|e| CoreError::at(i, e))?;
-        let grads = [
-            Some((d.inputs.fx, d.params.fx)),
-            Some((d.inputs.fy, d.params.fy)),
-            d.inputs.mz.zip(d.params.mz),
-        ];
-        for (o, g) in grads.iter().take(outputs.len()).enumerate() {
-            if let Some((gi, gp)) = g {
-                for (k, input) in Input::ALL.iter().enumerate() {
-                    values[o * columns + k][i] = gi[*input];
-                }
-                for (k, p) in Param::ALL.iter().enumerate() {
-                    values[o * columns + Input::ALL.len() + k][i] = gp[*p];
+    inputs.with_views(|[sx, alpha, fz, v]| -> PyResult<()> {
+        let points = sx.iter().zip(alpha.iter()).zip(fz.iter()).zip(v.iter());
+        for (i, (((&sx, &alpha), &fz), &v)) in points.enumerate() {
+            let op = OperatingPoint::new(sx, alpha, fz, v);
+            let (_, d) = m
+                .evaluate_with_derivatives(&op)
+                .map_err(|e| CoreError::at(i, e))?;
+            let grads = [
+                Some((d.inputs.fx, d.params.fx)),
+                Some((d.inputs.fy, d.params.fy)),
+                d.inputs.mz.zip(d.params.mz),
+            ];
+            for (o, g) in grads.iter().take(outputs.len()).enumerate() {
+                if let Some((gi, gp)) = g {
+                    for (k, input) in Input::ALL.iter().enumerate() {
+                        values[o * columns + k][i] = gi[*input];
+                    }
+                    for (k, p) in Param::ALL.iter().enumerate() {
+                        values[o * columns + Input::ALL.len() + k][i] = gp[*p];
+                    }
                 }
             }
         }
-    }
+        Ok(())
+    })??;
     let result = PyDict::new(py);
     let mut values = values.into_iter();
     for name in outputs {
@@ -95,7 +75,7 @@ pub fn derivatives<'py>(
             .chain(Param::ALL.iter().map(|p| p.name()));
         for key in names {
             let column = values.next().unwrap_or_default();
-            let array = PyArray1::from_vec(py, column).reshape(shape.clone())?;
+            let array = PyArray1::from_vec(py, column).reshape(inputs.shape().to_vec())?;
             per.set_item(key, array)?;
         }
         result.set_item(*name, per)?;

@@ -149,7 +149,7 @@ fn conversion_error(name: &str, ob: &Bound<'_, PyAny>, cause: PyErr) -> PyErr {
 
 /// A read-only borrow of a float64 array (fails only while Rust code elsewhere holds a
 /// writable borrow of it).
-pub fn read<'py>(
+fn read<'py>(
     name: &str,
     array: &Bound<'py, PyArrayDyn<f64>>,
 ) -> PyResult<PyReadonlyArrayDyn<'py, f64>> {
@@ -158,11 +158,102 @@ pub fn read<'py>(
         .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
 }
 
+/// `N` values, one per input, as an array (the iterator yields exactly `N`).
+fn array_of<T, const N: usize>(items: impl IntoIterator<Item = PyResult<T>>) -> PyResult<[T; N]> {
+    let items: Vec<T> = items.into_iter().collect::<PyResult<_>>()?;
+    items.try_into().map_err(|items: Vec<T>| {
+        PyValueError::new_err(format!("expected {N} inputs, got {}", items.len()))
+    })
+}
+
+/// `N` named inputs of an evaluation as float64 arrays ([`as_f64_array`]), borrowed
+/// read-only for as long as this value lives, and the shape numpy broadcasting gives
+/// them together. The arrays stay the caller's (or numpy's conversions of them): no
+/// copy is made here.
+pub struct ArrayInputs<'py, const N: usize> {
+    arrays: [Bound<'py, PyArrayDyn<f64>>; N],
+    guards: [PyReadonlyArrayDyn<'py, f64>; N],
+    shape: Vec<usize>,
+}
+
+impl<'py, const N: usize> ArrayInputs<'py, N> {
+    /// Convert, borrow and broadcast the inputs `(name, object)`.
+    ///
+    /// # Errors
+    /// As [`as_f64_array`] (`TypeError` naming the input); `ValueError` when the
+    /// shapes do not broadcast together (listing them by name) or an array is borrowed
+    /// for writing elsewhere.
+    pub fn new(args: [(&str, &Bound<'py, PyAny>); N]) -> PyResult<Self> {
+        let arrays: [Bound<'py, PyArrayDyn<f64>>; N] =
+            array_of(args.iter().map(|(name, ob)| as_f64_array(name, ob)))?;
+        let guards = array_of(
+            args.iter()
+                .zip(&arrays)
+                .map(|((name, _), array)| read(name, array)),
+        )?;
+        let named: Vec<(&str, &[usize])> = args
+            .iter()
+            .zip(&arrays)
+            .map(|((name, _), array)| (*name, array.shape()))
+            .collect();
+        let shape = broadcast_shape(&named)?;
+        Ok(Self {
+            arrays,
+            guards,
+            shape,
+        })
+    }
+
+    /// The broadcast shape.
+    pub fn shape(&self) -> &[usize] {
+        &self.shape
+    }
+
+    /// Number of points of the broadcast shape.
+    pub fn len(&self) -> usize {
+        self.shape.iter().product()
+    }
+
+    /// Whether the broadcast shape has no point.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The float64 arrays as converted (not broadcast), in the order given.
+    pub fn arrays(&self) -> &[Bound<'py, PyArrayDyn<f64>>; N] {
+        &self.arrays
+    }
+
+    /// `f` of the inputs broadcast to [`shape`](Self::shape) (views, no copies).
+    ///
+    /// # Errors
+    /// None in practice: the shape was computed from these very arrays.
+    pub fn with_views<R>(&self, f: impl FnOnce(&[ArrayViewD<'_, f64>; N]) -> R) -> PyResult<R> {
+        let views = self.guards.each_ref().map(|g| g.as_array());
+        let broadcast: [ArrayViewD<'_, f64>; N] =
+            array_of(views.iter().map(|v| broadcast(v, &self.shape)))?;
+        Ok(f(&broadcast))
+    }
+
+    /// The one value of each input when every input is 0-dimensional, else `None`.
+    pub fn point(&self) -> Option<[f64; N]> {
+        if !self.shape.is_empty() {
+            return None;
+        }
+        let values: Vec<f64> = self
+            .guards
+            .iter()
+            .map(|g| g.as_array().iter().next().copied())
+            .collect::<Option<_>>()?;
+        values.try_into().ok()
+    }
+}
+
 /// The shape numpy broadcasting gives `shapes` (named for the error message).
 ///
 /// # Errors
 /// `ValueError` when two shapes cannot be broadcast together.
-pub fn broadcast_shape(shapes: &[(&str, &[usize])]) -> PyResult<Vec<usize>> {
+fn broadcast_shape(shapes: &[(&str, &[usize])]) -> PyResult<Vec<usize>> {
     let ndim = shapes.iter().map(|(_, s)| s.len()).max().unwrap_or(0);
     let mut out = vec![1usize; ndim];
     for (_, shape) in shapes {
@@ -197,10 +288,7 @@ pub fn shape_str(shape: &[usize]) -> String {
 }
 
 /// `view` broadcast to `shape` (which [`broadcast_shape`] computed, so this succeeds).
-pub fn broadcast<'a>(
-    view: &'a ArrayViewD<'_, f64>,
-    shape: &[usize],
-) -> PyResult<ArrayViewD<'a, f64>> {
+fn broadcast<'a>(view: &'a ArrayViewD<'_, f64>, shape: &[usize]) -> PyResult<ArrayViewD<'a, f64>> {
     view.broadcast(IxDyn(shape)).ok_or_else(|| {
         PyValueError::new_err(format!(
             "cannot broadcast shape {} to {}",

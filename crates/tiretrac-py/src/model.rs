@@ -17,9 +17,7 @@ use crate::engine::Kernel;
 
 use crate::batch::{ColumnData, Executor, Requested, Threads};
 use crate::error::CoreError;
-use crate::inputs::{
-    as_f64_array, broadcast, broadcast_shape, python_number, read, shape_str, Source,
-};
+use crate::inputs::{as_f64_array, python_number, shape_str, ArrayInputs, Source};
 use crate::results::{PyPatch, PyTraction, PyTractionArray};
 use crate::tire::PyTireParams;
 
@@ -404,31 +402,19 @@ fn slip_angle<'a, 'py>(
     }
 }
 
-/// The value of a 0-d float64 array.
-fn scalar_value(name: &str, array: &Bound<'_, PyArrayDyn<f64>>) -> PyResult<f64> {
-    let guard = read(name, array)?;
-    let view = guard.as_array();
-    view.iter().next().copied().ok_or_else(|| {
-        PyTypeError::new_err(format!(
-            "{name} must be a real number, got an array of shape {}",
-            shape_str(view.shape())
-        ))
-    })
-}
-
 /// A scalar argument (a number, a numpy scalar or a 0-d array).
 fn scalar_arg(name: &str, ob: &Bound<'_, PyAny>) -> PyResult<f64> {
     if let Some(x) = python_number(ob) {
         return Ok(x);
     }
-    let array = as_f64_array(name, ob)?;
-    if array.ndim() != 0 {
-        return Err(PyTypeError::new_err(format!(
+    let input = ArrayInputs::new([(name, ob)])?;
+    match input.point() {
+        Some([x]) => Ok(x),
+        None => Err(PyTypeError::new_err(format!(
             "{name} must be a real number (patch() takes one operating point), got an array of shape {}",
-            shape_str(array.shape())
-        )));
+            shape_str(input.shape())
+        ))),
     }
-    scalar_value(name, &array)
 }
 
 #[pymethods]
@@ -576,41 +562,17 @@ impl PyModel {
             return Ok(Bound::new(py, self.point(op, policy)?)?.into_any());
         }
 
-        let args = [("sx", sx), ("alpha", &alpha), ("fz", fz), ("v", v)];
-        let mut arrays = Vec::with_capacity(4);
-        for (name, ob) in args {
-            arrays.push(as_f64_array(name, ob)?);
-        }
+        let inputs = ArrayInputs::new([("sx", sx), ("alpha", &alpha), ("fz", fz), ("v", v)])?;
         let any_array = [sx, alpha_given, fz, v]
             .iter()
-            .any(|ob| ob.is_instance_of::<PyUntypedArray>())
-            || arrays.iter().any(|a| a.ndim() > 0);
-        if !any_array {
+            .any(|ob| ob.is_instance_of::<PyUntypedArray>());
+        if let (false, Some([sx, alpha, fz, v])) = (any_array, inputs.point()) {
             // numpy scalars (e.g. numpy.float32): one point.
-            let mut x = [0.0; 4];
-            for (slot, ((name, _), array)) in x.iter_mut().zip(args.iter().zip(&arrays)) {
-                *slot = scalar_value(name, array)?;
-            }
-            let op = OperatingPoint::new(x[0], x[1], x[2], x[3]);
+            let op = OperatingPoint::new(sx, alpha, fz, v);
             one_point(outputs, out)?;
             return Ok(Bound::new(py, self.point(op, policy)?)?.into_any());
         }
-
-        let mut guards = Vec::with_capacity(4);
-        for ((name, _), array) in args.iter().zip(&arrays) {
-            guards.push(read(name, array)?);
-        }
-        let views: Vec<ArrayViewD<'_, f64>> = guards.iter().map(|g| g.as_array()).collect();
-        let named: Vec<(&str, &[usize])> = args
-            .iter()
-            .zip(&views)
-            .map(|((name, _), view)| (*name, view.shape()))
-            .collect();
-        let shape = broadcast_shape(&named)?;
-        let mut broadcast_views = Vec::with_capacity(4);
-        for view in &views {
-            broadcast_views.push(broadcast(view, &shape)?);
-        }
+        let shape = inputs.shape().to_vec();
         let executor = Executor::new(threads, shape.iter().product())?;
         let mut wanted = parse_outputs(outputs)?;
         let given = parse_out(
@@ -675,26 +637,30 @@ impl PyModel {
                 },
             };
             let model = self.model;
-            let b = &broadcast_views;
-            py.detach(move || {
-                // Contiguous inputs are used in place, other layouts copied in C order.
-                let [sx, alpha, fz, v] = [&b[0], &b[1], &b[2], &b[3]].map(ColumnData::new);
-                let inputs = Inputs {
-                    sx: sx.column(),
-                    alpha: alpha.column(),
-                    fz: fz.column(),
-                    v: v.column(),
-                };
-                crate::batch::evaluate(&model, &inputs, out, policy, &executor)
-                    .map(|_| ())
-                    .map_err(crate::error::batch_error)
-            })?;
+            inputs.with_views(|b| {
+                py.detach(move || {
+                    // Contiguous inputs are used in place, other layouts copied in C order.
+                    let [sx, alpha, fz, v] = b.each_ref().map(ColumnData::new);
+                    let columns = Inputs {
+                        sx: sx.column(),
+                        alpha: alpha.column(),
+                        fz: fz.column(),
+                        v: v.column(),
+                    };
+                    crate::batch::evaluate(&model, &columns, out, policy, &executor)
+                        .map(|_| ())
+                        .map_err(crate::error::batch_error)
+                })
+            })??;
         }
         let reason = match (reasons, &mode) {
-            (true, Some(mode)) => Some(self.reasons(py, &broadcast_views, &shape, mode)?),
+            (true, Some(mode)) => Some(inputs.with_views(|b| self.reasons(py, b, &shape, mode))??),
             _ => None,
         };
-        let [a0, a1, a2, a3] = [0, 1, 2, 3].map(|k| arrays[k].clone().into_any().unbind());
+        let [a0, a1, a2, a3] = inputs
+            .arrays()
+            .each_ref()
+            .map(|a| a.clone().into_any().unbind());
         let [fx, fy, mz, adhesion_limit, transition_limit] = floats.map(|a| a.map(Bound::unbind));
         let result = PyTractionArray {
             inputs: [a0, a1, a2, a3],
@@ -743,7 +709,7 @@ impl PyModel {
         let l = self.model.tire().contact_length();
 
         let xi_in = match xi {
-            Some(ob) if !ob.is_none() => as_f64_array("xi", ob)?,
+            Some(ob) if !ob.is_none() => ob.clone(),
             _ => {
                 // numpy.linspace(0, L, n): i * (L / (n - 1)), last point exactly L.
                 let step = l / (PATCH_POINTS - 1) as f64;
@@ -751,12 +717,11 @@ impl PyModel {
                 if let Some(last) = grid.last_mut() {
                     *last = l;
                 }
-                numpy::PyArray1::from_vec(py, grid).to_dyn().clone()
+                numpy::PyArray1::from_vec(py, grid).into_any()
             }
         };
-        let guard = read("xi", &xi_in)?;
-        let view = guard.as_array();
-        let shape = view.shape().to_vec();
+        let xi_in = ArrayInputs::new([("xi", &xi_in)])?;
+        let shape = xi_in.shape().to_vec();
         // Fallible allocation (numpy raises MemoryError); rust-numpy's `zeros` panics on
         // an impossible size.
         let fields = [
@@ -781,20 +746,21 @@ impl PyModel {
             let mut region_w = region.try_readwrite()?;
             let region_out = region_w.as_slice_mut()?;
             let model = self.model;
-            let view = &view;
-            py.detach(move || -> Result<(), CoreError> {
-                let mut it = Source::new(view);
-                for i in 0..region_out.len() {
-                    let x = it.next().unwrap_or(f64::NAN);
-                    let p = model.patch(&op, x).map_err(|e| CoreError::at(i, e))?;
-                    let values = [p.xi, p.pressure, p.qx, p.qy, p.u, p.v, p.moment_density(l)];
-                    for (slice, value) in slices.iter_mut().zip(values) {
-                        slice[i] = value;
+            xi_in.with_views(|[view]| {
+                py.detach(move || -> Result<(), CoreError> {
+                    let mut it = Source::new(view);
+                    for i in 0..region_out.len() {
+                        let x = it.next().unwrap_or(f64::NAN);
+                        let p = model.patch(&op, x).map_err(|e| CoreError::at(i, e))?;
+                        let values = [p.xi, p.pressure, p.qx, p.qy, p.u, p.v, p.moment_density(l)];
+                        for (slice, value) in slices.iter_mut().zip(values) {
+                            slice[i] = value;
+                        }
+                        region_out[i] = p.region as u8;
                     }
-                    region_out[i] = p.region as u8;
-                }
-                Ok(())
-            })?;
+                    Ok(())
+                })
+            })??;
         }
         let [xi, pressure, qx, qy, u, v, moment_density] = fields.map(Bound::unbind);
         Ok(PyPatch {
