@@ -11,13 +11,76 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 use numpy::ndarray::ArrayViewD;
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::{PyString, PyTuple};
 use rayon::prelude::*;
-use tiretrac_core::batch::{BatchSummary, Column, Inputs, OnInvalid, Outputs, BLOCK};
+use tiretrac_core::batch::{BatchSummary, Column, Inputs, Isa, OnInvalid, Outputs, BLOCK};
 use tiretrac_core::BatchError;
 
 use crate::engine::Kernel;
+use crate::error::KernelError;
+
+/// The names of the kernels this CPU and build run, from the narrowest to the widest
+/// ([`Isa::available`]).
+fn available_names() -> Vec<&'static str> {
+    Isa::available().map(Isa::name).collect()
+}
+
+/// The `kernel=` keyword: `None` for the widest kernel this CPU runs
+/// ([`Isa::detected`]), or the name of an available kernel ([`Isa::name`]).
+///
+/// # Errors
+/// `TypeError` for anything but `None` or a string; `KernelError` (a `ValueError`)
+/// naming an unknown kernel or one this CPU or build cannot run.
+pub fn parse_kernel(kernel: Option<&Bound<'_, PyAny>>) -> PyResult<Isa> {
+    let Some(ob) = kernel.filter(|ob| !ob.is_none()) else {
+        return Ok(Isa::detected());
+    };
+    let name = ob.cast::<PyString>().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "kernel must be None (the detected kernel) or a kernel name (str), not {}",
+            ob.get_type()
+                .name()
+                .map(|n| n.to_string())
+                .unwrap_or_default()
+        ))
+    })?;
+    let name = name.to_cow()?;
+    let available = available_names().join(", ");
+    match Isa::from_name(&name) {
+        Some(isa) if isa.is_available() => Ok(isa),
+        Some(_) => Err(KernelError::named(
+            ob.py(),
+            &name,
+            format!(
+                "kernel '{name}' is not available on this CPU or build; it runs {available} \
+                 (tiretrac.KERNELS)"
+            ),
+        )),
+        None => {
+            let all: Vec<&str> = Isa::ALL.iter().map(|i| i.name()).collect();
+            Err(KernelError::named(
+                ob.py(),
+                &name,
+                format!(
+                    "unknown kernel '{name}'; the kernels are {}, of which this CPU runs \
+                     {available} (tiretrac.KERNELS)",
+                    all.join(", ")
+                ),
+            ))
+        }
+    }
+}
+
+/// Add `KERNELS` (the available kernels' names, narrowest first) and `DEFAULT_KERNEL`
+/// (the detected one) to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("KERNELS", PyTuple::new(py, available_names())?)?;
+    m.add("DEFAULT_KERNEL", Isa::detected().name())?;
+    Ok(())
+}
 
 /// Arrays smaller than this run on the calling thread only. Measured on the 2-core
 /// development machine (docs/performance.md): two threads gain nothing at 8192 points
@@ -145,23 +208,22 @@ impl<'a> ColumnData<'a> {
     }
 }
 
-/// One chunk through the core's slice API:
-/// [`EvaluateSlices::evaluate_slices`](tiretrac_core::EvaluateSlices::evaluate_slices),
-/// which runs the widest data-parallel kernel the CPU has (AVX-512, AVX2/FMA or SSE2,
-/// detected at run time; results bit-identical to `traction()`, see
-/// `tiretrac_core::batch::Isa`).
+/// One chunk through the core's slice API with the kernel `isa`:
+/// [`EvaluateSlices::evaluate_slices_with`](tiretrac_core::EvaluateSlices::evaluate_slices_with)
+/// (by default [`Isa::detected`], the widest data-parallel kernel the CPU has: AVX-512,
+/// AVX2/FMA or SSE2; every kernel's results are bit-identical to `evaluate()`).
 #[inline]
 fn slices(
     model: &Kernel,
     inputs: &Inputs<'_>,
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
+    isa: Isa,
 ) -> Result<BatchSummary, BatchError> {
     use tiretrac_core::EvaluateSlices;
     match model {
-        Kernel::Closed(m) => m.evaluate_slices(inputs, out, on_invalid),
-        // The engine has no data-parallel kernel: the scalar block kernel.
-        Kernel::ContactPatch(m) => m.evaluate_slices(inputs, out, on_invalid),
+        Kernel::Closed(m) => m.evaluate_slices_with(inputs, out, on_invalid, isa),
+        Kernel::ContactPatch(m) => m.evaluate_slices_with(inputs, out, on_invalid, isa),
     }
 }
 
@@ -271,6 +333,7 @@ fn run(
     inputs: &Inputs<'_>,
     out: Requested<'_>,
     on_invalid: OnInvalid,
+    isa: Isa,
 ) -> Result<BatchSummary, BatchError> {
     let n = out.n;
     let mismatch = |end: usize| BatchError::LengthMismatch {
@@ -298,7 +361,7 @@ fn run(
             transition_limit,
             mode,
         };
-        return slices(model, inputs, &mut core, on_invalid);
+        return slices(model, inputs, &mut core, on_invalid, isa);
     }
     let m = SCRATCH.min(n);
     let (mut sfx, mut sfy) = (vec![0.0; m], vec![0.0; m]);
@@ -326,7 +389,7 @@ fn run(
             transition_limit: part.transition_limit,
             mode: part.mode,
         };
-        let s = slices(model, &sub, &mut core, on_invalid)
+        let s = slices(model, &sub, &mut core, on_invalid, isa)
             .map_err(|e| e.offset(start))?
             .offset(start);
         summary = summary.merge(s);
@@ -335,7 +398,8 @@ fn run(
     Ok(summary)
 }
 
-/// Evaluate `inputs` into `out` with `executor` (call without the GIL).
+/// Evaluate `inputs` into `out` with the kernel `isa` on `executor` (call without the
+/// GIL).
 ///
 /// # Errors
 /// As [`EvaluateSlices::evaluate_slices`](tiretrac_core::EvaluateSlices::evaluate_slices) on the whole batch: under
@@ -345,14 +409,14 @@ pub fn evaluate(
     inputs: &Inputs<'_>,
     out: Requested<'_>,
     on_invalid: OnInvalid,
+    isa: Isa,
     executor: &Executor,
 ) -> Result<BatchSummary, BatchError> {
+    let threads = rayon::current_num_threads;
     match executor {
-        Executor::Serial => run(model, inputs, out, on_invalid),
-        Executor::Global => parallel(model, inputs, out, on_invalid, rayon::current_num_threads()),
-        Executor::Pool(p) => {
-            p.install(|| parallel(model, inputs, out, on_invalid, rayon::current_num_threads()))
-        }
+        Executor::Serial => run(model, inputs, out, on_invalid, isa),
+        Executor::Global => parallel(model, inputs, out, on_invalid, isa, threads()),
+        Executor::Pool(p) => p.install(|| parallel(model, inputs, out, on_invalid, isa, threads())),
     }
 }
 
@@ -362,6 +426,7 @@ fn parallel(
     inputs: &Inputs<'_>,
     out: Requested<'_>,
     on_invalid: OnInvalid,
+    isa: Isa,
     threads: usize,
 ) -> Result<BatchSummary, BatchError> {
     let n = out.n;
@@ -385,7 +450,7 @@ fn parallel(
                     inputs: n,
                     outputs: start + len,
                 })?;
-            run(model, &sub, part, on_invalid)
+            run(model, &sub, part, on_invalid, isa)
                 .map(|s| s.offset(start))
                 .map_err(|e| {
                     let e = e.offset(start);

@@ -33,6 +33,26 @@ pyo3::create_exception!(
      and ``requirement`` (what the field must satisfy)."
 );
 
+pyo3::create_exception!(
+    tiretrac,
+    KernelError,
+    PyValueError,
+    "An unknown batch kernel, or one this CPU or build cannot run, passed as \
+     ``kernel=`` (a ``ValueError``). Attribute: ``kernel`` (the name given). \
+     ``tiretrac.KERNELS`` lists the kernels this CPU runs."
+);
+
+impl KernelError {
+    /// The exception for the kernel called `name`, with `message`.
+    pub fn named(py: Python<'_>, name: &str, message: String) -> PyErr {
+        let err = Self::new_err(message);
+        match err.value(py).setattr("kernel", name) {
+            Ok(()) => err,
+            Err(e) => e,
+        }
+    }
+}
+
 /// The domain reasons in their Python order: the core's stable code
 /// ([`CoreDomain::code`]) and a one-line description. Code `i + 1` of the
 /// `DomainReason` enum is entry `i`; 0 (`DomainReason.NONE`) marks a valid point in a
@@ -219,7 +239,10 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     for name in ["field", "value", "requirement"] {
         parameter.setattr(name, py.None())?;
     }
+    let kernel = py.get_type::<KernelError>();
+    kernel.setattr("kernel", py.None())?;
     m.add("DomainError", domain)?;
+    m.add("KernelError", kernel)?;
     m.add("ParameterError", parameter)?;
     m.add("DomainReason", domain_reason_class(py)?)?;
     Ok(())

@@ -7,7 +7,8 @@
 //!   contact-patch fields); `models`: one line per model class.
 //! - `results`: `Traction`, `TractionArray`, `Patch`; `enums`: `TractionMode`, `Region`.
 //! - `inputs`: conversion to float64 arrays and broadcasting; `batch`: array evaluation
-//!   through the core's slice API, chunked over a rayon pool for large arrays.
+//!   through the core's slice API (the kernel chosen by name or detected), chunked over
+//!   a rayon pool for large arrays.
 //! - `error`: the one error newtype, core errors -> `ValueError`.
 //! - `bounds`: Appendix III (slip bounds of the adhesion region, loci).
 //! - `fit`: import, procedures and fitting of `tiretrac-fit` for `tiretrac.fitting`.
@@ -49,6 +50,7 @@ fn _tiretrac(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("TractionMode", enums::traction_mode_class(py)?)?;
     m.add("Region", enums::region_class(py)?)?;
     error::register(m)?;
+    batch::register(m)?;
     models::register(m)?;
     engine::register(m)?;
     bounds::register(m)?;

@@ -15,7 +15,7 @@ use tiretrac_core::{OperatingPoint, TractionModel};
 
 use crate::engine::Kernel;
 
-use crate::batch::{ColumnData, Executor, Requested, Threads};
+use crate::batch::{parse_kernel, ColumnData, Executor, Requested, Threads};
 use crate::error::CoreError;
 use crate::inputs::{as_f64_array, python_number, shape_str, ArrayInputs, Source};
 use crate::results::{PyPatch, PyTraction, PyTractionArray};
@@ -513,6 +513,14 @@ impl PyModel {
     /// ``ValueError``; on an invalid point (``on_invalid="raise"``) the given arrays
     /// may be partly written. Not for one point (``TypeError``).
     ///
+    /// ``kernel``: the batch kernel of an array evaluation, by name: one of
+    /// :data:`KERNELS` (``"scalar"``, ``"simd"``, ``"avx2"``, ``"avx512"``, those this
+    /// CPU runs); ``None`` (default): :data:`DEFAULT_KERNEL`, the widest one. Every
+    /// kernel gives bit-identical results and the same errors; the choice is for
+    /// benchmarks and checks. An unknown or unavailable name raises
+    /// :class:`KernelError` (a ``ValueError``), a non-string ``TypeError``. Checked
+    /// but ignored for one point.
+    ///
     /// Invalid points raise :class:`DomainError` (a ``ValueError``) with the core's
     /// message, prefixed for arrays with the first offending flat (C-order) index
     /// (``"index 3: ..."``), and the attributes ``index``, ``reason``, ``model``. With
@@ -524,8 +532,8 @@ impl PyModel {
     /// ``alpha_deg``; shapes that do not broadcast raise ``ValueError``, as does
     /// ``threads`` < 1.
     #[pyo3(
-        signature = (sx, alpha = None, fz = None, v = None, *, alpha_deg = None, on_invalid = None, threads = None, reasons = false, outputs = None, out = None),
-        text_signature = "(self, sx, alpha=None, fz=None, v=None, *, alpha_deg=None, on_invalid='raise', threads=None, reasons=False, outputs=None, out=None)"
+        signature = (sx, alpha = None, fz = None, v = None, *, alpha_deg = None, on_invalid = None, threads = None, reasons = false, outputs = None, out = None, kernel = None),
+        text_signature = "(self, sx, alpha=None, fz=None, v=None, *, alpha_deg=None, on_invalid='raise', threads=None, reasons=False, outputs=None, out=None, kernel=None)"
     )]
     #[allow(clippy::too_many_arguments)]
     fn evaluate<'py>(
@@ -541,9 +549,11 @@ impl PyModel {
         reasons: bool,
         outputs: Option<&Bound<'py, PyAny>>,
         out: Option<&Bound<'py, PyAny>>,
+        kernel: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let policy = parse_on_invalid(on_invalid)?;
         let threads = Threads::parse(threads)?;
+        let isa = parse_kernel(kernel)?;
         let (fz, v) = (
             required("evaluate", "fz", fz)?,
             required("evaluate", "v", v)?,
@@ -647,7 +657,7 @@ impl PyModel {
                         fz: fz.column(),
                         v: v.column(),
                     };
-                    crate::batch::evaluate(&model, &columns, out, policy, &executor)
+                    crate::batch::evaluate(&model, &columns, out, policy, isa, &executor)
                         .map(|_| ())
                         .map_err(crate::error::batch_error)
                 })

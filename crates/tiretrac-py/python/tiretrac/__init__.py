@@ -31,15 +31,20 @@ pressure, also tabulated from measurements; :class:`PressureError`), the results
 :class:`DomainError`, :class:`ParameterError`, the enums :class:`TractionMode`,
 :class:`Region`, :class:`DomainReason`, :class:`OnInvalid`, :class:`CompareKind`,
 :class:`Convention`, :class:`UnitSystem`, the modules :mod:`~tiretrac.units`,
-:mod:`~tiretrac.sweeps`, :mod:`~tiretrac.conventions`, :mod:`~tiretrac.bounds`, and the
-unit constants.
+:mod:`~tiretrac.sweeps`, :mod:`~tiretrac.conventions`, :mod:`~tiretrac.bounds`, the
+unit constants, and the batch kernels :data:`KERNELS` (those this CPU runs; the
+``kernel=`` of :meth:`Model.evaluate`), :data:`DEFAULT_KERNEL` and
+:class:`KernelError`.
 """
 
 from __future__ import annotations
 
 from . import _tiretrac
 from ._tiretrac import (
+    DEFAULT_KERNEL,
     FOOT_IN_M,
+    KERNELS,
+    KernelError,
     ContactPatchModel,
     Pressure,
     PressureError,
@@ -102,6 +107,7 @@ __all__ = [
     "Convention",
     "DomainError",
     "DomainReason",
+    "KernelError",
     "OnInvalid",
     "ParameterError",
     "UnitSystem",
@@ -111,6 +117,8 @@ __all__ = [
     "INCH_IN_M",
     "LBF_IN_N",
     "MAX_MAGNITUDE",
+    "DEFAULT_KERNEL",
+    "KERNELS",
     "MODELS",
     "MODEL_NAMES",
     "Model",

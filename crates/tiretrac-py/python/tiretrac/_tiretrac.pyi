@@ -25,10 +25,18 @@ INCH_IN_M: float
 FOOT_IN_M: float
 #: Largest magnitude accepted for any parameter or operating input.
 MAX_MAGNITUDE: float
+#: Names of the batch kernels this CPU and build run, from the narrowest to the widest
+#: (a subset of ``("scalar", "simd", "avx2", "avx512")``; ``kernel=`` of
+#: :meth:`Model.evaluate`). Every kernel gives bit-identical results.
+KERNELS: tuple[str, ...]
+#: The kernel an array evaluation runs without ``kernel=``: the widest of ``KERNELS``,
+#: detected at run time (e.g. ``"avx512"``).
+DEFAULT_KERNEL: str
 
 _Real: TypeAlias = float | int | np.floating[Any] | np.integer[Any]
 _ArrayLike: TypeAlias = npt.ArrayLike
 _OnInvalid: TypeAlias = Literal["raise", "nan"] | str
+_Kernel: TypeAlias = Literal["scalar", "simd", "avx2", "avx512"] | str
 _Output: TypeAlias = Literal["fx", "fy", "mz", "adhesion_limit", "transition_limit", "mode"]
 
 class DomainReason(enum.IntEnum):
@@ -74,6 +82,13 @@ class DomainError(ValueError):
     input: str | None
     #: The offending value, if the reason carries one.
     value: float | None
+
+class KernelError(ValueError):
+    """An unknown batch kernel, or one this CPU or build cannot run, given as
+    ``kernel=`` (a ``ValueError``); the message lists :data:`KERNELS`."""
+
+    #: The kernel name given.
+    kernel: str | None
 
 class ParameterError(ValueError):
     """An invalid tire parameter (a ``ValueError``), raised when a :class:`TireParams`
@@ -423,6 +438,7 @@ class Model:
         reasons: bool = False,
         outputs: _Output | Sequence[_Output] | None = None,
         out: None = None,
+        kernel: _Kernel | None = None,
     ) -> Traction:
         """Forces, moment, limits and mode at one operating point or an array of them.
 
@@ -457,6 +473,13 @@ class Model:
         ``on_invalid="raise"`` they may be partly written. Not for one point
         (``TypeError``).
 
+        ``kernel``: the batch kernel of an array evaluation, one of :data:`KERNELS`
+        (``"scalar"``, ``"simd"``, ``"avx2"``, ``"avx512"``, those this CPU runs);
+        ``None`` (default): :data:`DEFAULT_KERNEL`, the widest. Every kernel gives
+        bit-identical results and the same errors. An unknown or unavailable name raises
+        :class:`KernelError` (a ``ValueError``), a non-string ``TypeError``. Checked but
+        ignored for one point.
+
         Invalid points raise :class:`DomainError` (a ``ValueError``) with the core's
         message, prefixed for arrays with the first offending flat (C-order) index
         (``"index 3: ..."``), and ``.index``, ``.reason``, ``.model``. With
@@ -481,6 +504,7 @@ class Model:
         reasons: bool = False,
         outputs: _Output | Sequence[_Output] | None = None,
         out: Mapping[_Output, npt.NDArray[Any]] | None = None,
+        kernel: _Kernel | None = None,
     ) -> Traction | TractionArray: ...
     def patch(
         self,
