@@ -33,6 +33,48 @@ pub struct AdhesionLimit<T = f64> {
     pub stress: T,
 }
 
+/// The shape `p(t)` of a pressure distribution, as the region values' fields use it: the
+/// core's closed-form [`Pressure`] (in any number type) and, through a reference, the
+/// contact-patch engine's [`PressureDistribution`](crate::engine::PressureDistribution)
+/// (`f64`). A region's field is written once over this trait; its closed-form integral
+/// exists for [`Pressure`] only, whose antiderivatives are known.
+pub trait PressureShape<T: Scalar = f64>: Copy {
+    /// Shape `p(t)` at `t = xi / L`, zero outside `0..=1`, `int_0^1 p dt = 1`.
+    fn shape(&self, t: T) -> T;
+
+    /// Line load `w qz(xi)` [force/length] for load `fz` on contact length `l`.
+    #[inline(always)]
+    fn line_load(&self, fz: T, l: T, xi: T) -> T {
+        fz / l * self.shape(xi / l)
+    }
+
+    /// Weight `w(t)` of the parabolic transition region `start <= t <= end`: 1 at the
+    /// adhesion limit `start`, 0 at the transition limit `end`; the transition stress is
+    /// the sliding stress plus `w` times its mismatch at the adhesion limit (see
+    /// [`ParabolicTransition`](crate::regions::ParabolicTransition)).
+    fn transition_weight(&self, start: T, end: T, t: T) -> T;
+}
+
+impl<T: Scalar> PressureShape<T> for Pressure {
+    #[inline(always)]
+    fn shape(&self, t: T) -> T {
+        Pressure::shape(*self, t)
+    }
+
+    #[inline(always)]
+    fn line_load(&self, fz: T, l: T, xi: T) -> T {
+        Pressure::line_load(*self, fz, l, xi)
+    }
+
+    /// The exit-anchored parabola
+    /// [`exit_anchored_weight`](crate::regions::transition::exit_anchored_weight), whose
+    /// integrals are closed-form (the reconstructed HSRI-NBS-III transition).
+    #[inline(always)]
+    fn transition_weight(&self, start: T, end: T, t: T) -> T {
+        crate::regions::transition::exit_anchored_weight(start, end, t)
+    }
+}
+
 impl Pressure {
     /// The adhesion limit with the tire's static coefficient `mu0` (eq. 60, 85, 105,
     /// 118: HSRI-NBS-II/III, Goodyear, Sakai) for load `fz` and the slip state `slip`.

@@ -54,7 +54,14 @@ use crate::models::ModelName;
 use crate::operating::OperatingPoint;
 use crate::params::TireParams;
 use crate::patch::{PatchPoint, Region};
-use crate::regions::{carcass_moment, tread_stiffness};
+use crate::pressure::AdhesionLimit;
+use crate::regions::prescribed::{elastic_gradient, tractive_effort_gradient};
+use crate::regions::transition::adhesion_limit_stress;
+use crate::regions::{
+    carcass_moment, region_at, Adhesion, FrozenSliding, LinearRegion, LinearTransition,
+    ParabolicTransition, RegionField, RelaxingSliding, Sliding, SlidingStress as Stress,
+    TreadPoint,
+};
 use crate::slip::Slip;
 use crate::traction::{Traction, TractionMode};
 use numerics::{first_crossing, integrate};
@@ -296,24 +303,92 @@ impl PartialEq for ContactPatchModel {
     }
 }
 
-/// What one operating point fixes: limits, stresses at the limits, friction vectors.
-struct Contact {
+/// The engine's pressure as the region values hold it.
+type Shape<'a> = &'a PressureDistribution;
+
+/// One region of the engine's contact: a region value of the closed forms, with the
+/// engine's pressure. Its field is the region value's own; the engine integrates it by
+/// quadrature.
+#[derive(Debug, Clone, Copy)]
+enum Piece<'a> {
+    /// Elastic adhesion stress, kinematic displacements (eq. 13-16).
+    Adhesion(Adhesion<'a>),
+    /// Adhesion with Sakai's tractive effort or simplified displacements (eq. 110, 114).
+    Linear(LinearRegion<'a>),
+    /// HSRI-NBS-II's linear transition (eq. 61-62).
+    LinearTransition(LinearTransition<'a>),
+    /// The parabolic transition (HSRI-NBS-III; for any pressure, the friction vector
+    /// interpolated).
+    ParabolicTransition(ParabolicTransition<'a, f64, TireParams, Shape<'a>>),
+    /// HSRI-NBS-I's frozen sliding displacement (eq. 28-29).
+    Frozen(FrozenSliding<'a>),
+    /// Sliding stress proportional to the pressure, elastic displacements.
+    Sliding(Sliding<'a, f64, TireParams, Shape<'a>>),
+    /// Sliding stress proportional to the pressure, Sakai's relaxing displacements.
+    Relaxing(Relaxing<'a>),
+}
+
+/// Sakai's sliding region with the engine's pressure.
+type Relaxing<'a> = RelaxingSliding<'a, f64, TireParams, Shape<'a>>;
+
+impl Piece<'_> {
+    /// The region value's field at `xi` \[length\].
+    fn field(&self, xi: f64) -> TreadPoint {
+        match self {
+            Piece::Adhesion(r) => r.field(xi),
+            Piece::Linear(r) => r.field(xi),
+            Piece::LinearTransition(r) => r.field(xi),
+            Piece::ParabolicTransition(r) => r.field(xi),
+            Piece::Frozen(r) => r.field(xi),
+            Piece::Sliding(r) => r.field(xi),
+            Piece::Relaxing(r) => r.field(xi),
+        }
+    }
+}
+
+/// What one operating point fixes: the limits and the regions.
+struct Contact<'a> {
     l: f64,
-    /// `Fz / L` [force/length].
-    load: f64,
-    /// Tread stiffness `(w kx, w ky)`.
-    k: (f64, f64),
-    slip: Slip,
+    /// `Fz` \[force\].
+    fz: f64,
     /// Adhesion limit `xi_a / L`.
     a: f64,
-    /// Adhesion-limit stress magnitude `q_a` [force/length].
-    qa: f64,
     /// Transition limit `xi_s / L` (`>= a`).
     s: f64,
-    /// Sliding friction vector `(mu_x d_x, mu_y d_y)`.
-    m: (f64, f64),
-    /// Friction coefficient of the adhesion limit.
-    mu_lim: f64,
+    /// The adhesion, transition and sliding regions.
+    regions: [Piece<'a>; 3],
+    /// Sakai's simplified displacements behind the adhesion limit (eq. 114: `u = 0`,
+    /// `v` linear from its adhesion-limit value to 0 at the exit), for the regions whose
+    /// own displacements are others when the moment uses them.
+    relaxed: [Option<Relaxing<'a>>; 3],
+    /// The pressure.
+    pressure: Shape<'a>,
+}
+
+impl Contact<'_> {
+    /// The fields at `xi` \[length\] of the region `region`: its own field, with Sakai's
+    /// simplified displacements where the moment uses them.
+    fn point(&self, region: Region, xi: f64) -> PatchPoint {
+        let k = match region {
+            Region::Adhesion => 0,
+            Region::Transition => 1,
+            _ => 2,
+        };
+        let mut p = self.regions[k].field(xi);
+        if let Some(r) = &self.relaxed[k] {
+            let d = r.field(xi);
+            (p.u, p.v) = (d.u, d.v);
+        }
+        PatchPoint {
+            xi,
+            pressure: self.pressure.line_load(self.fz, self.l, xi),
+            qx: p.qx,
+            qy: p.qy,
+            u: p.u,
+            v: p.v,
+            region,
+        }
+    }
 }
 
 impl ContactPatchModel {
@@ -373,7 +448,7 @@ impl ContactPatchModel {
     }
 
     /// Limits, stresses and friction at a checked `op` with `Fz > 0`.
-    fn contact(&self, op: &OperatingPoint, slip: &Slip) -> Contact {
+    fn contact<'a>(&'a self, op: &OperatingPoint, slip: &Slip) -> Contact<'a> {
         let tire = &self.tire;
         let slip = *slip;
         let l = tire.contact_length();
@@ -422,92 +497,76 @@ impl ContactPatchModel {
                 s.max(a)
             }
         };
+        let fz = op.fz;
+        let limit = AdhesionLimit {
+            fraction: a,
+            stress: qa,
+        };
+        let stress = Stress::new(tire, &self.pressure, fz, m);
+        let simplified = self.pieces.moment == Moment::Simplified;
+        // eq. (114) behind the adhesion limit: Sakai's sliding region.
+        let relaxing = RelaxingSliding {
+            stress,
+            start: a,
+            start_displacement: (0.0, a * l * slip.sy),
+        };
+        let adhesion = match (self.pieces.adhesion, simplified) {
+            (AdhesionStress::Elastic, false) => Piece::Adhesion(Adhesion { tire, slip, limit }),
+            (kind, _) => Piece::Linear(LinearRegion {
+                tire,
+                stress_gradient: match kind {
+                    AdhesionStress::Elastic => elastic_gradient(tire, &slip),
+                    AdhesionStress::TractiveEffort => tractive_effort_gradient(tire, &slip),
+                },
+                // eq. (114): u = 0, v = xi tan(alpha); else the kinematic displacements.
+                displacement_gradient: if simplified {
+                    (0.0, slip.sy)
+                } else {
+                    (slip.sx_rolling, slip.sy_rolling)
+                },
+                end: a,
+            }),
+        };
+        let frozen = self.pieces.sliding == SlidingStress::FrozenDisplacement;
+        let sliding = if frozen {
+            Piece::Frozen(FrozenSliding { tire, slip, limit })
+        } else if simplified {
+            Piece::Relaxing(relaxing)
+        } else {
+            Piece::Sliding(Sliding { stress, start: s })
+        };
+        let q_start = adhesion_limit_stress(&slip, limit);
+        let transition = if self.pieces.transition == Transition::Parabolic && !frozen {
+            Piece::ParabolicTransition(ParabolicTransition {
+                stress,
+                q_start,
+                start: a,
+                end: s,
+            })
+        } else {
+            // Linear to the sliding stress at `s` (a frozen sliding stress is `q_a e`
+            // throughout, so its transition is constant); empty without a transition
+            // (`s = a`).
+            let q = sliding.field(s * l);
+            Piece::LinearTransition(LinearTransition {
+                tire,
+                start: a,
+                end: s,
+                q_start,
+                q_end: (q.qx, q.qy),
+            })
+        };
+        let relax = |piece: &Piece| {
+            (simplified && !matches!(piece, Piece::Relaxing(_))).then_some(relaxing)
+        };
         Contact {
             l,
-            load: op.fz / l,
-            k: tread_stiffness(tire),
-            slip,
+            fz,
             a,
-            qa,
             s,
-            m,
-            mu_lim,
-        }
-    }
-
-    /// The sliding-region stress at `t`.
-    fn sliding_stress(&self, c: &Contact, p: f64) -> (f64, f64) {
-        let (ex, ey) = c.slip.stress_direction;
-        match self.pieces.sliding {
-            SlidingStress::FrozenDisplacement => (c.qa * ex, c.qa * ey),
-            _ => (c.load * p * c.m.0, c.load * p * c.m.1),
-        }
-    }
-
-    /// The fields at `t = xi / L` (any `t` in `0..=1`): region, line loads, displacements.
-    fn point(&self, c: &Contact, t: f64) -> PatchPoint {
-        let p = self.pressure.shape(t);
-        let (ex, ey) = c.slip.stress_direction;
-        let (kx, ky) = c.k;
-        let xi = t * c.l;
-        let elastic = |q: (f64, f64)| (q.0 / kx, q.1 / ky);
-        let (region, q, (u, v)) = if c.a >= 1.0 || t < c.a {
-            // eq. (13)-(16): w q = (2/L^2) |S| xi e, the kinematic displacement
-            // (|S| is finite wherever an adhesion region exists).
-            let r = 2.0 * c.slip.slip_modulus * (t / c.l);
-            let q = (r * ex, r * ey);
-            let d = elastic(q);
-            let q = match self.pieces.adhesion {
-                AdhesionStress::Elastic => q,
-                AdhesionStress::TractiveEffort => (q.0, q.1 + q.0 * c.slip.sy),
-            };
-            (Region::Adhesion, q, d)
-        } else if t < c.s {
-            let qs = self.sliding_stress(c, p);
-            let q = match self.pieces.transition {
-                Transition::Linear => {
-                    let tau = (t - c.a) / (c.s - c.a);
-                    let qe = self.sliding_stress(c, self.pressure.shape(c.s));
-                    (
-                        c.qa * ex * (1.0 - tau) + qe.0 * tau,
-                        c.qa * ey * (1.0 - tau) + qe.1 * tau,
-                    )
-                }
-                _ => {
-                    let g = if c.a > 0.0 {
-                        (c.a / t) * ((c.s - t) / (c.s - c.a))
-                    } else {
-                        0.0
-                    };
-                    let lim = g * c.mu_lim * c.load * p;
-                    ((1.0 - g) * qs.0 + lim * ex, (1.0 - g) * qs.1 + lim * ey)
-                }
-            };
-            (Region::Transition, q, elastic(q))
-        } else {
-            let q = self.sliding_stress(c, p);
-            (Region::Sliding, q, elastic(q))
-        };
-        let (u, v) = match self.pieces.moment {
-            Moment::Simplified => {
-                // eq. (114): u = 0; v = xi tan(alpha), then linear to 0 at the exit.
-                let v = if c.a >= 1.0 || t < c.a {
-                    xi * c.slip.sy
-                } else {
-                    c.a * c.l * c.slip.sy * ((1.0 - t) / (1.0 - c.a))
-                };
-                (0.0, v)
-            }
-            _ => (u, v),
-        };
-        PatchPoint {
-            xi,
-            pressure: c.load * p,
-            qx: q.0,
-            qy: q.1,
-            u,
-            v,
-            region,
+            relaxed: [None, relax(&transition), relax(&sliding)],
+            regions: [adhesion, transition, sliding],
+            pressure: &self.pressure,
         }
     }
 
@@ -515,14 +574,10 @@ impl ContactPatchModel {
     fn solve(&self, op: &OperatingPoint, slip: &Slip) -> Result<Traction, Error> {
         let c = self.contact(op, slip);
         let l = c.l;
-        let integrand = |t: f64| {
-            let p = self.point(&c, t);
-            [p.qx, p.qy, p.moment_density(l)]
-        };
         let mut breaks = [0.0; MAX_BREAKPOINTS];
         let n = self.pressure.breakpoints(&mut breaks);
         let breaks = &breaks[..n];
-        let scale = [c.load, c.load, op.fz];
+        let scale = [op.fz / l, op.fz / l, op.fz];
         let not_converged = |_| Error::OutOfDomain {
             model: self.name(),
             reason: DomainError::Undefined(
@@ -530,7 +585,17 @@ impl ContactPatchModel {
             ),
         };
         let mut sum = [0.0; 3];
-        for (lo, hi) in [(0.0, c.a.min(1.0)), (c.a, c.s), (c.s, 1.0)] {
+        let spans = [
+            (Region::Adhesion, 0.0, c.a.min(1.0)),
+            (Region::Transition, c.a, c.s),
+            (Region::Sliding, c.s, 1.0),
+        ];
+        for (region, lo, hi) in spans {
+            // Each region's own field over its span, at t = xi / L.
+            let integrand = |t: f64| {
+                let p = c.point(region, t * l);
+                [p.qx, p.qy, p.moment_density(l)]
+            };
             let part = integrate(&integrand, lo, hi, breaks, scale).map_err(not_converged)?;
             for (acc, x) in sum.iter_mut().zip(part) {
                 *acc += x;
@@ -601,8 +666,6 @@ impl TractionModel for ContactPatchModel {
         xi: f64,
     ) -> Result<PatchPoint, Error> {
         let c = self.contact(op, slip);
-        let mut p = self.point(&c, xi / c.l);
-        p.xi = xi;
-        Ok(p)
+        Ok(c.point(region_at(c.a, c.s, xi, c.l), xi))
     }
 }

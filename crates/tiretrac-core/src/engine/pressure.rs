@@ -12,7 +12,7 @@
 
 use core::fmt;
 
-use crate::pressure::Pressure;
+use crate::pressure::{Pressure, PressureShape};
 
 /// Largest number of points of a [`Tabulated`] distribution. The core allocates
 /// nothing, so a table lives in a fixed array; 128 points (2 KiB) cover footprint
@@ -356,6 +356,32 @@ impl From<Pressure> for PressureDistribution {
         match p {
             Pressure::Uniform => PressureDistribution::Uniform,
             _ => PressureDistribution::Parabolic,
+        }
+    }
+}
+
+/// The engine's distributions as the region values' pressure: their fields hold for any
+/// shape (their closed-form integrals only for [`Pressure`], so the engine integrates
+/// the fields by quadrature).
+impl PressureShape for &PressureDistribution {
+    #[inline]
+    fn shape(&self, t: f64) -> f64 {
+        PressureDistribution::shape(self, t)
+    }
+
+    /// The friction vector interpolated between the adhesion limit and the sliding one:
+    /// `w(t) = (start/t) (end - t)/(end - start) p(t)/p(start)`, so that the transition
+    /// stress `q_s(t) + (q_a e - q_s(start)) w(t)` is
+    /// `(1 - g) q_s(t) + g mu_lim (Fz/L) p(t) e` with `g = (start/t)(end - t)/(end - start)`:
+    /// a convex combination of the two friction limits, `|q| <= mu0 qz` for every
+    /// pressure. Equal to the exit-anchored parabola for parabolic pressure; 0 without an
+    /// adhesion region (`start = 0`, where `p(start)` may vanish).
+    #[inline]
+    fn transition_weight(&self, start: f64, end: f64, t: f64) -> f64 {
+        if start > 0.0 {
+            (start / t) * ((end - t) / (end - start)) * (self.shape(t) / self.shape(start))
+        } else {
+            0.0
         }
     }
 }

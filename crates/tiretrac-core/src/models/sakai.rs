@@ -32,6 +32,7 @@ use crate::model::{ClosedForm, ContactModel, TractionModel};
 use crate::operating::OperatingPoint;
 use crate::params::TireValues;
 use crate::pressure::Pressure;
+use crate::regions::prescribed::tractive_effort_gradient;
 use crate::regions::{
     tread_stiffness, Carcass, Contact, LinearRegion, Regions, RelaxingSliding, SlidingStress,
 };
@@ -73,7 +74,7 @@ impl ContactModel for Pieces {
         let (a, l) = (limit.fraction, tire.contact_length());
         let adhesion = LinearRegion {
             tire,
-            stress_gradient: adhesion_gradient(tire, slip),
+            stress_gradient: tractive_effort_gradient(tire, slip),
             displacement_gradient: (T::cst(0.0), slip.sy),
             end: a,
         };
@@ -96,16 +97,6 @@ impl ContactModel for Pieces {
 fn friction_of<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
     let (c, s) = slip.sliding_direction;
     (tire.sliding_friction_x() * c, tire.sliding_friction_y() * s)
-}
-
-/// Adhesion-region stress gradients of eq. (110) scaled by `L^2`,
-/// `G = L^2 d(w q)/dxi` \[force\] (finite: call only with an adhesion region, i.e.
-/// short of lock): `2 Cs sx/(1-sx)` and `2 Calpha sy/(1-sx) + tan(alpha) 2 Cs sx/(1-sx)`
-/// (`w kx L^2 = 2 Cs`, eq. 40; no `1/L^2` that a tiny contact length could overflow).
-fn adhesion_gradient<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
-    let gx = tire.braking_stiffness() * 2.0 * slip.sx_rolling;
-    let gy = tire.cornering_stiffness() * 2.0 * slip.sy_rolling + slip.sy * gx;
-    (gx, gy)
 }
 
 /// The Sakai model: `Sakai::new(tire)`. See the [module documentation](self).
@@ -167,7 +158,7 @@ impl Sakai {
         let l = tire.contact_length();
         let xa = a * l;
         let (kx, ky) = tread_stiffness(tire);
-        let (gx, gy) = adhesion_gradient(tire, &slip);
+        let (gx, gy) = tractive_effort_gradient(tire, &slip);
         // Just ahead of xi_a: eq. (98)-(99) displacements, eq. (110) stresses.
         let (u1, v1) = (xa * slip.sx_rolling, xa * slip.sy_rolling);
         let (qx1, qy1) = (a * gx / l, a * gy / l);

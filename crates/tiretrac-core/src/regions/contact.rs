@@ -40,16 +40,24 @@ impl<T: Scalar> TreadPoint<T> {
     }
 }
 
-/// One region of the contact length as a value: its kind, its field and the closed form
-/// of that field's integrals (`Fx = -int w qx`, `Fy = -int w qy`, the tread part of
-/// eq. 25). Where it lies follows from its kind and the contact's limits `a = xi_a/L`,
-/// `s = xi_s/L`: adhesion `0..a`, transition `a..s`, sliding `s..1`. Every implementation
-/// is tested against quadrature of its own field. `T` is the kernels' number type
-/// ([`Scalar`]).
-pub trait RegionValue<T: Scalar = f64> {
+/// One region of the contact length as a value: its kind and its field, for any
+/// pressure distribution ([`PressureShape`](crate::pressure::PressureShape)). Where it
+/// lies follows from its kind and the contact's limits `a = xi_a/L`, `s = xi_s/L`:
+/// adhesion `0..a`, transition `a..s`, sliding `s..1` ([`region_at`]). `T` is the
+/// kernels' number type ([`Scalar`]).
+pub trait RegionField<T: Scalar = f64> {
     /// Which kind of region it is (where it lies, and the patch pictures).
     const REGION: Region;
 
+    /// The field at `xi` \[length\] (meaningful inside the region).
+    fn field(&self, xi: T) -> TreadPoint<T>;
+}
+
+/// A region value with the closed form of its field's integrals (`Fx = -int w qx`,
+/// `Fy = -int w qy`, the tread part of eq. 25): every region with the core's
+/// closed-form [`Pressure`]. Every implementation is tested against quadrature of its
+/// own field.
+pub trait RegionValue<T: Scalar = f64>: RegionField<T> {
     /// The closed-form integrals over the region (zero for an empty region), and without
     /// `MOMENT` only its forces: the moment is then not computed and left zero (a region
     /// whose moment is plain arithmetic may compute it anyway; the compiler drops it when
@@ -62,9 +70,6 @@ pub trait RegionValue<T: Scalar = f64> {
     fn integral(&self) -> RegionForces<T> {
         self.integral_with::<true>()
     }
-
-    /// The field at `xi` \[length\] (meaningful inside the region).
-    fn field(&self, xi: T) -> TreadPoint<T>;
 }
 
 /// The regions of a contact, in order from the contact entry: a tuple of
@@ -234,20 +239,26 @@ impl<T: Scalar, R: Regions<T>> Contact<R, T> {
 }
 
 impl<R> Contact<R> {
-    /// The kind of region that holds `xi` on a contact of length `l`: the first non-empty
-    /// one of adhesion `0..a`, transition `a..s` and sliding `s..1` that ends after `xi`,
-    /// else (at the exit) the last non-empty one.
+    /// The kind of region that holds `xi` on a contact of length `l` ([`region_at`]).
     #[must_use]
     pub fn region_at(&self, xi: f64, l: f64) -> Region {
-        let (a, s) = (self.adhesion_limit.fraction, self.transition_limit);
-        let (transition, sliding) = (a < s, s < 1.0);
-        if (0.0 < a && xi < a * l) || !(transition || sliding) {
-            Region::Adhesion
-        } else if (transition && xi < s * l) || !sliding {
-            Region::Transition
-        } else {
-            Region::Sliding
-        }
+        region_at(self.adhesion_limit.fraction, self.transition_limit, xi, l)
+    }
+}
+
+/// The kind of region that holds `xi` on a contact of length `l` with the adhesion limit
+/// `a = xi_a/L` and the transition limit `s = xi_s/L`: the first non-empty one of
+/// adhesion `0..a`, transition `a..s` and sliding `s..1` that ends after `xi`, else (at
+/// the exit) the last non-empty one.
+#[must_use]
+pub fn region_at(a: f64, s: f64, xi: f64, l: f64) -> Region {
+    let (transition, sliding) = (a < s, s < 1.0);
+    if (0.0 < a && xi < a * l) || !(transition || sliding) {
+        Region::Adhesion
+    } else if (transition && xi < s * l) || !sliding {
+        Region::Transition
+    } else {
+        Region::Sliding
     }
 }
 

@@ -15,13 +15,13 @@ pub mod transition;
 
 use core::ops::Add;
 
-pub use contact::{Carcass, Contact, RegionValue, Regions, TreadPoint};
+pub use contact::{region_at, Carcass, Contact, RegionField, RegionValue, Regions, TreadPoint};
 pub use prescribed::{linear_region, relaxing_sliding_region, LinearRegion, RelaxingSliding};
 pub use transition::{LinearTransition, ParabolicTransition};
 
 use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
-use crate::pressure::{AdhesionLimit, Pressure};
+use crate::pressure::{AdhesionLimit, Pressure, PressureShape};
 use crate::scalar::Scalar;
 use crate::slip::Slip;
 
@@ -296,12 +296,14 @@ pub struct Adhesion<'a, T = f64, P = TireParams> {
 }
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Adhesion<'_, T, P> {
-    const REGION: Region = Region::Adhesion;
-
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         adhesion_region_with::<T, MOMENT>(self.tire, &self.slip, self.limit)
     }
+}
+
+impl<T: Scalar, P: TireValues<T>> RegionField<T> for Adhesion<'_, T, P> {
+    const REGION: Region = Region::Adhesion;
 
     fn field(&self, xi: T) -> TreadPoint<T> {
         let (kx, ky) = tread_stiffness(self.tire);
@@ -329,12 +331,14 @@ pub struct FrozenSliding<'a, T = f64, P = TireParams> {
 }
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for FrozenSliding<'_, T, P> {
-    const REGION: Region = Region::Sliding;
-
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         frozen_sliding_region(self.tire, &self.slip, self.limit)
     }
+}
+
+impl<T: Scalar, P: TireValues<T>> RegionField<T> for FrozenSliding<'_, T, P> {
+    const REGION: Region = Region::Sliding;
 
     fn field(&self, _xi: T) -> TreadPoint<T> {
         let (ex, ey) = self.slip.stress_direction;
@@ -350,24 +354,26 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for FrozenSliding<'_, T, P> {
 /// sliding velocity, eq. 52); Goodyear `mu0 e` (opposing the slip-modulus vector,
 /// eq. 82); Sakai `(mu_x cos theta, mu_y sin theta)` (orthotropic). The regions that
 /// carry it ([`Sliding`], [`ParabolicTransition`], [`RelaxingSliding`]) hold it as one
-/// value.
+/// value. `D` is the pressure distribution: the closed-form [`Pressure`], or any
+/// [`PressureShape`] (the regions' fields hold for any; their closed-form integrals for
+/// [`Pressure`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SlidingStress<'a, T = f64, P = TireParams> {
+pub struct SlidingStress<'a, T = f64, P = TireParams, D = Pressure> {
     /// The tire.
     pub tire: &'a P,
     /// The friction vector `m`.
     pub friction: (T, T),
     /// The pressure distribution.
-    pub pressure: Pressure,
+    pub pressure: D,
     /// `Fz` \[force\].
     pub fz: T,
 }
 
-impl<'a, T: Scalar, P: TireValues<T>> SlidingStress<'a, T, P> {
+impl<'a, T: Scalar, P: TireValues<T>, D: PressureShape<T>> SlidingStress<'a, T, P, D> {
     /// The sliding stress along `friction` on `tire` under `pressure` and load `fz`.
     #[inline(always)]
     #[must_use]
-    pub const fn new(tire: &'a P, pressure: Pressure, fz: T, friction: (T, T)) -> Self {
+    pub const fn new(tire: &'a P, pressure: D, fz: T, friction: (T, T)) -> Self {
         Self {
             tire,
             friction,
@@ -391,21 +397,23 @@ impl<'a, T: Scalar, P: TireValues<T>> SlidingStress<'a, T, P> {
 /// The fully developed sliding region `xi_0 <= xi <= L` as a value: the sliding stress,
 /// elastic tread displacement; integral [`sliding_region`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sliding<'a, T = f64, P = TireParams> {
+pub struct Sliding<'a, T = f64, P = TireParams, D = Pressure> {
     /// The sliding stress.
-    pub stress: SlidingStress<'a, T, P>,
+    pub stress: SlidingStress<'a, T, P, D>,
     /// `xi_0 / L`.
     pub start: T,
 }
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
-    const REGION: Region = Region::Sliding;
-
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         let s = &self.stress;
         sliding_region_with::<T, MOMENT>(s.tire, s.pressure, s.fz, s.friction, self.start)
     }
+}
+
+impl<T: Scalar, P: TireValues<T>, D: PressureShape<T>> RegionField<T> for Sliding<'_, T, P, D> {
+    const REGION: Region = Region::Sliding;
 
     fn field(&self, xi: T) -> TreadPoint<T> {
         TreadPoint::elastic(self.stress.at(xi), tread_stiffness(self.stress.tire))

@@ -15,11 +15,12 @@
 //! Both return the region's [`RegionForces`]: `Fx = -int w qx`, `Fy = -int w qy`,
 //! `Mz = -int [(L/2 - xi - u) w qy + v w qx] dxi` (the tread part of eq. 25).
 
-use super::{RegionForces, RegionValue, SlidingStress, TreadPoint};
+use super::{RegionField, RegionForces, RegionValue, SlidingStress, TreadPoint};
 use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
-use crate::pressure::Pressure;
+use crate::pressure::{Pressure, PressureShape};
 use crate::scalar::Scalar;
+use crate::slip::Slip;
 
 /// Region `0 <= xi <= a L` with line loads `w q = (xi/L^2) (G_x, G_y)` and displacements
 /// `(u, v) = xi (d_u, d_v)`. The stress gradient is passed scaled by `L^2`, `G = L^2
@@ -58,6 +59,29 @@ pub fn linear_region<T: Scalar>(
             }
         },
     )
+}
+
+/// The adhesion region's elastic stress gradient scaled by `L^2`, `G = L^2 d(w q)/dxi =
+/// 2 (Cs sx, Calpha sy)/(1-sx)` \[force\] (eq. 13-16 with `w kx L^2 = 2 Cs`, eq. 40; no
+/// `1/L^2` that a tiny contact length could overflow). Finite short of lock only: call
+/// it only with an adhesion region.
+#[inline(always)]
+#[must_use]
+pub fn elastic_gradient<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
+    (
+        tire.braking_stiffness() * 2.0 * slip.sx_rolling,
+        tire.cornering_stiffness() * 2.0 * slip.sy_rolling,
+    )
+}
+
+/// Sakai's adhesion stress gradient, eq. (110), scaled by `L^2` as in
+/// [`elastic_gradient`]: the elastic one plus the lateral component of the effective
+/// tractive effort, `G_y += tan(alpha) G_x` (eq. 100-101).
+#[inline(always)]
+#[must_use]
+pub fn tractive_effort_gradient<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
+    let (gx, gy) = elastic_gradient(tire, slip);
+    (gx, gy + slip.sy * gx)
 }
 
 /// Sliding region `t0 = xi_0/L <= t <= 1` with line loads `w q = (Fz/L) p(t) (m_x, m_y)`
@@ -116,8 +140,6 @@ pub struct LinearRegion<'a, T = f64, P = TireParams> {
 }
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
-    const REGION: Region = Region::Adhesion;
-
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         linear_region(
@@ -127,6 +149,10 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
             self.end,
         )
     }
+}
+
+impl<T: Scalar, P: TireValues<T>> RegionField<T> for LinearRegion<'_, T, P> {
+    const REGION: Region = Region::Adhesion;
 
     fn field(&self, xi: T) -> TreadPoint<T> {
         let l = self.tire.contact_length();
@@ -145,9 +171,9 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
 /// [`relaxing_sliding_region`] as a value (Sakai's sliding region, Figure 21): the
 /// sliding stress, displacements decreasing linearly to zero at the exit.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RelaxingSliding<'a, T = f64, P = TireParams> {
+pub struct RelaxingSliding<'a, T = f64, P = TireParams, D = Pressure> {
     /// The sliding stress.
-    pub stress: SlidingStress<'a, T, P>,
+    pub stress: SlidingStress<'a, T, P, D>,
     /// `xi_0 / L`.
     pub start: T,
     /// `(u_0, v_0)` at `xi_0` \[length\].
@@ -155,8 +181,6 @@ pub struct RelaxingSliding<'a, T = f64, P = TireParams> {
 }
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
-    const REGION: Region = Region::Sliding;
-
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         let (s, start) = (&self.stress, self.start);
@@ -169,6 +193,12 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
             self.start_displacement,
         )
     }
+}
+
+impl<T: Scalar, P: TireValues<T>, D: PressureShape<T>> RegionField<T>
+    for RelaxingSliding<'_, T, P, D>
+{
+    const REGION: Region = Region::Sliding;
 
     fn field(&self, xi: T) -> TreadPoint<T> {
         let l = self.stress.tire.contact_length();

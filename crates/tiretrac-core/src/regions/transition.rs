@@ -21,10 +21,10 @@ use crate::friction::tire_friction;
 use crate::operating::OperatingPoint;
 use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
-use crate::pressure::{AdhesionLimit, Pressure};
+use crate::pressure::{AdhesionLimit, Pressure, PressureShape};
 use crate::regions::{
-    tread_stiffness, Adhesion, Contact, RegionForces, RegionValue, Sliding, SlidingStress,
-    TreadPoint,
+    tread_stiffness, Adhesion, Contact, RegionField, RegionForces, RegionValue, Sliding,
+    SlidingStress, TreadPoint,
 };
 use crate::scalar::Scalar;
 use crate::slip::Slip;
@@ -262,8 +262,6 @@ pub struct LinearTransition<'a, T = f64, P = TireParams> {
 }
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> {
-    const REGION: Region = Region::Transition;
-
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         linear_transition_region_with::<T, MOMENT>(
@@ -274,6 +272,10 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> 
             self.q_end,
         )
     }
+}
+
+impl<T: Scalar, P: TireValues<T>> RegionField<T> for LinearTransition<'_, T, P> {
+    const REGION: Region = Region::Transition;
 
     fn field(&self, xi: T) -> TreadPoint<T> {
         let tau = (xi / self.tire.contact_length() - self.start) / (self.end - self.start);
@@ -287,12 +289,16 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> 
 }
 
 /// HSRI-NBS-III's reconstructed transition region as a value: `q(t) = q_s(t) + d w(t)`
-/// with `q_s` the sliding stress (see [`parabolic_transition_region`], its integral),
-/// elastic displacements.
+/// with `q_s` the sliding stress, `d = q_start - q_s(start)` and `w` the pressure's
+/// [`transition_weight`](PressureShape::transition_weight), elastic displacements. For
+/// [`Pressure`] `w` is the [`exit_anchored_weight`] (integral:
+/// [`parabolic_transition_region`]); for the engine's distributions it is
+/// `(start/t) (end - t)/(end - start) p(t)/p(start)`, the friction vector interpolated
+/// between the adhesion-limit and the sliding one, equal to it for parabolic pressure.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ParabolicTransition<'a, T = f64, P = TireParams> {
+pub struct ParabolicTransition<'a, T = f64, P = TireParams, D = Pressure> {
     /// The sliding stress `q_s`.
-    pub stress: SlidingStress<'a, T, P>,
+    pub stress: SlidingStress<'a, T, P, D>,
     /// Line load at the start (the adhesion-limit stress) \[force/length\].
     pub q_start: (T, T),
     /// `xi_a / L`.
@@ -302,8 +308,6 @@ pub struct ParabolicTransition<'a, T = f64, P = TireParams> {
 }
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, P> {
-    const REGION: Region = Region::Transition;
-
     #[inline(always)]
     fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
         let (s, q_start) = (&self.stress, self.q_start);
@@ -311,12 +315,21 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, 
             s.tire, s.pressure, s.fz, s.friction, q_start, self.start, self.end,
         )
     }
+}
+
+impl<T: Scalar, P: TireValues<T>, D: PressureShape<T>> RegionField<T>
+    for ParabolicTransition<'_, T, P, D>
+{
+    const REGION: Region = Region::Transition;
 
     fn field(&self, xi: T) -> TreadPoint<T> {
         let l = self.stress.tire.contact_length();
         let (sx, sy) = self.stress.at(xi);
         let (sx0, sy0) = self.stress.at(self.start * l);
-        let w = exit_anchored_weight(self.start, self.end, xi / l);
+        let w = self
+            .stress
+            .pressure
+            .transition_weight(self.start, self.end, xi / l);
         let (qx, qy) = self.q_start;
         TreadPoint::elastic(
             (sx + (qx - sx0) * w, sy + (qy - sy0) * w),
