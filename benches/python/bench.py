@@ -1,42 +1,54 @@
-"""Python benchmark of tiretrac (issue 7): array evaluation against numpy and plain Python.
+"""Python benchmark of tiretrac: array evaluation against numpy, plain Python and the
+memory floor, on one thread and on all threads, for each batch kernel.
 
-Run (after building the wheel, see docs/performance.md)::
+Run (after a release build of the wheel, see docs/performance.md, "How to reproduce")::
 
-    python benches/python/bench.py                  # 1e6 points, 7 repeats
+    python benches/python/bench.py                  # 1e6 points, 7 repeats, detected kernel
+    python benches/python/bench.py --kernel all     # every kernel this CPU runs
     python benches/python/bench.py --points 250000 --repeat 5 --models hsri_nbs_1
 
 On one grid of operating points covering every traction mode (``sx`` from -1 to 1
 including lock, ``alpha`` from -20 to 20 deg, the report's ``fz = 1000 lb``,
 ``v = 25 ft/s``) and for every model of ``tt.MODELS`` it times
 
-- ``tiretrac 1 thread``: ``model.evaluate(sx, alpha, fz, v, threads=1)``;
-- ``tiretrac N threads``: the same with ``threads=None`` (all cores);
-- ``tiretrac fx, fy``: ``evaluate(..., threads=1, outputs=("fx", "fy"))``, the forces
-  only (checked bit-identical to the full evaluation's), against its own memory floor
-  (two arrays in, two out);
-- ``tiretrac out=``: ``evaluate(..., threads=1, out=...)`` into preallocated arrays
-  (every output), against the floor into the same preallocated arrays;
+- ``tiretrac 1T``: ``model.evaluate(sx, alpha, fz, v, threads=1, kernel=k)``;
+- ``tiretrac NT``: the same with ``threads=None`` (all cores, rayon's pool);
+- the same two with ``out=`` preallocated arrays (already touched: no allocation, no
+  first-touch page faults), which separates the cost of fresh output memory from the
+  evaluation's in the thread scaling;
+- ``fx, fy only``: ``evaluate(..., threads=1, outputs=("fx", "fy"))``, checked
+  bit-identical to the full evaluation's, against its own floor (two arrays in, two out);
 - ``numpy``: the same closed forms written with numpy below (HSRI-NBS-I, -II, -III,
-  Goodyear, Sakai), checked equal to the library to 1e-12 (forces / Fz, moment / (Fz L), limits)
-  before any timing;
+  Goodyear, Sakai), checked equal to the library to 1e-12 (forces / Fz, moment / (Fz L),
+  limits) before any timing;
 - ``python loop``: the closed forms point by point with ``math`` on a subset
   (``--subset`` points, scaled to the grid), also checked;
-- ``tiretrac scalar``: one ``model.evaluate(float, float, float, float)`` call per point
-  on the same subset (the binding's call overhead plus one evaluation);
-- ``memory floor``: the time to stream the bytes one evaluation must move, on one
-  thread: read the two input arrays (``sx``, ``alpha``; ``fz`` and ``v`` are scalars)
-  once and write each output array the model returns once (float64 ``fx``, ``fy``,
-  ``mz`` if the model has one, ``adhesion_limit``, ``transition_limit``, uint8
-  ``mode``), into fresh ``numpy.empty`` arrays as ``evaluate`` returns them. numpy
-  cannot fuse passes, so the floor works in cache-sized blocks (``--floor-block``):
-  per block one ``add`` of the inputs into the first output, then a copy of that block
-  (from cache) into each other output. No evaluation can move these bytes faster in
-  numpy or in the library's output layout; "x floor" is how far from it each
-  implementation is.
+- ``tiretrac scalar calls``: one ``model.evaluate(float, float, float, float)`` call per
+  point on the same subset (the binding's call overhead plus one evaluation);
+- ``memory floor``: the time to stream the bytes one evaluation must move: read the two
+  input arrays (``sx``, ``alpha``; ``fz`` and ``v`` are scalars) once and write each
+  output array the model returns once (float64 ``fx``, ``fy``, ``mz`` if the model has
+  one, ``adhesion_limit``, ``transition_limit``, uint8 ``mode``), into fresh
+  ``numpy.empty`` arrays as ``evaluate`` returns them, or into the ``out=`` arrays.
+  numpy cannot fuse passes, so the floor works in cache-sized blocks
+  (``--floor-block``): per block one ``add`` of the inputs into the first output, then a
+  copy of that block (from cache) into each other output. On N threads the blocks are
+  split into N contiguous parts, one per Python thread (numpy releases the GIL in each
+  pass). No evaluation can move these bytes faster in numpy or in the library's output
+  layout; "x floor" is how far from it each implementation is.
 
-It prints the median (and minimum) of ``--repeat`` runs of each, and the ratios.
-numpy's elementwise ufuncs run on one thread and do not use BLAS, so ``OPENBLAS_*`` /
-``OMP_*`` environment variables make no difference here (they are printed anyway).
+``--kernel`` chooses the batch kernel (``tt.KERNELS``; default ``tt.DEFAULT_KERNEL``,
+the detected one; ``all``: each in turn; every kernel's results are checked
+bit-identical to the default's before it is timed).
+
+Every timing is the median of ``--repeat`` runs after one warm-up, printed with the
+range ``[min-max]``; ratios are of medians. The script ends with a markdown summary:
+the command line, the load average at the start and the end, the table of every model
+(1 thread and all threads against numpy and the memory floor, NT/1T), and the thread
+scaling with fresh and preallocated outputs next to the floor's. numpy's elementwise
+ufuncs run on one thread and do not use BLAS, so ``OPENBLAS_*`` / ``OMP_*`` environment
+variables make no difference here (they are printed anyway); ``RAYON_NUM_THREADS`` sets
+"all threads".
 """
 
 from __future__ import annotations
@@ -49,6 +61,7 @@ import statistics
 import sys
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
@@ -682,39 +695,64 @@ def new_outputs(n: int, outputs: tuple[str, ...]) -> dict[str, np.ndarray]:
     return {f: np.empty(n, dtype=U8 if f == "mode" else np.float64) for f in outputs}
 
 
+_POOL: ThreadPoolExecutor | None = None
+
+
+def _pool(threads: int) -> ThreadPoolExecutor:
+    """One pool of ``threads`` Python threads for the threaded floor, started once."""
+    global _POOL
+    if _POOL is None or _POOL._max_workers != threads:  # noqa: SLF001
+        _POOL = ThreadPoolExecutor(max_workers=threads)
+    return _POOL
+
+
 def memory_floor(
     sx: np.ndarray,
     alpha: np.ndarray,
     outputs: tuple[str, ...],
     block: int,
     out: dict[str, np.ndarray] | None = None,
+    threads: int = 1,
 ) -> dict[str, np.ndarray]:
     """Stream the bytes of one evaluation: read ``sx`` and ``alpha`` once, write every
     array of ``outputs`` once (fresh ``numpy.empty`` arrays, as ``evaluate`` returns, or
     the arrays of ``out``), block by block so that each block's inputs and first output
-    are read from cache."""
+    are read from cache. With ``threads > 1`` the blocks are split into that many
+    contiguous parts, one per Python thread (numpy releases the GIL inside each pass),
+    so a fresh array's pages are first touched by the thread that writes them, as in
+    ``evaluate``'s thread pool."""
     n = sx.size
     arrays = new_outputs(n, outputs) if out is None else out
     floats = [arrays[f] for f in outputs if f != "mode"]
     mode = arrays.get("mode")
     first, rest = floats[0], floats[1:]
-    for lo in range(0, n, block):
-        hi = min(n, lo + block)
-        f = np.add(sx[lo:hi], alpha[lo:hi], out=first[lo:hi])
-        for o in rest:
-            np.copyto(o[lo:hi], f)
-        if mode is not None:
-            np.greater(f, 0.0, out=mode[lo:hi].view(np.bool_))
+
+    def part(start: int, stop: int) -> None:
+        for lo in range(start, stop, block):
+            hi = min(stop, lo + block)
+            f = np.add(sx[lo:hi], alpha[lo:hi], out=first[lo:hi])
+            for o in rest:
+                np.copyto(o[lo:hi], f)
+            if mode is not None:
+                np.greater(f, 0.0, out=mode[lo:hi].view(np.bool_))
+
+    if threads <= 1:
+        part(0, n)
+    else:
+        step = -(-n // (threads * block)) * block
+        list(_pool(threads).map(lambda lo: part(lo, min(n, lo + step)), range(0, n, step)))
     got = dict(zip((f for f in outputs if f != "mode"), floats))
     if mode is not None:
         got["mode"] = mode
     return got
 
 
-def check_floor(sx: np.ndarray, alpha: np.ndarray, outputs: tuple[str, ...], block: int) -> None:
+def check_floor(
+    sx: np.ndarray, alpha: np.ndarray, outputs: tuple[str, ...], block: int, threads: int
+) -> None:
     """The floor writes every element of every output (a floor that skipped some would
     be no floor)."""
-    got = memory_floor(sx, alpha, outputs, block)
+    got = memory_floor(sx, alpha, outputs, block, threads=threads)
     want = sx + alpha
     for name, a in got.items():
         if name == "mode":
@@ -767,19 +805,121 @@ def check_points(name: str, rows: list[tuple[float, ...]], ref: tt.TractionArray
 # ------------------------------------------------------------------------- timing
 
 
-def timed(f: Callable[[], object], repeat: int) -> tuple[float, float]:
-    """(median, min) wall time in seconds over ``repeat`` runs after one warm-up."""
+
+@dataclass(frozen=True)
+class Timing:
+    """The wall times [s] of the timed runs of one entry."""
+
+    times: tuple[float, ...]
+
+    @property
+    def median(self) -> float:
+        return statistics.median(self.times)
+
+    @property
+    def lo(self) -> float:
+        return min(self.times)
+
+    @property
+    def hi(self) -> float:
+        return max(self.times)
+
+    def scaled(self, k: float) -> Timing:
+        """The times of ``k`` times the work (a subset's times scaled to the grid)."""
+        return Timing(tuple(t * k for t in self.times))
+
+    def ms(self) -> str:
+        """``median [min-max]`` in milliseconds."""
+        return f"{self.median * 1e3:.1f} [{self.lo * 1e3:.1f}-{self.hi * 1e3:.1f}]"
+
+
+def timed(f: Callable[[], object], repeat: int) -> Timing:
+    """``repeat`` wall times of ``f()`` after one warm-up run."""
     f()
     times = []
     for _ in range(repeat):
         t0 = time.perf_counter()
         f()
         times.append(time.perf_counter() - t0)
-    return statistics.median(times), min(times)
+    return Timing(tuple(times))
 
 
-def fmt(t: float) -> str:
-    return f"{t * 1e3:9.1f} ms"
+def ratio(a: Timing, b: Timing) -> str:
+    """``a / b`` of the medians."""
+    return f"{a.median / b.median:.2f}x"
+
+
+def load() -> str:
+    """The load average over 1, 5 and 15 minutes."""
+    return " / ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
+@dataclass
+class Row:
+    """The timings of one model with one kernel (the floors and numpy are the model's)."""
+
+    model: str
+    kernel: str
+    t1: Timing  # evaluate, 1 thread, fresh output arrays
+    tn: Timing  # evaluate, all threads, fresh output arrays
+    o1: Timing  # evaluate, 1 thread, out= (preallocated, already touched)
+    on: Timing  # evaluate, all threads, out=
+    f2: Timing  # evaluate, 1 thread, outputs=("fx", "fy")
+    numpy: Timing | None
+    fl1: Timing  # memory floor, 1 thread, fresh arrays
+    fln: Timing  # memory floor, all threads, fresh arrays
+    flo1: Timing  # memory floor, 1 thread, out=
+    flon: Timing  # memory floor, all threads, out=
+    fl2: Timing  # memory floor of fx, fy only, 1 thread
+
+
+def tables(rows: list[Row], threads: int, n: int) -> str:
+    """The markdown tables of the run."""
+    nt = f"{threads}T"
+    out = [
+        f"| model | kernel | 1T [ms] | {nt} [ms] | {nt}/1T | numpy [ms] | numpy/1T | "
+        f"numpy/{nt} | floor 1T [ms] | 1T/floor | floor {nt} [ms] | {nt}/floor {nt} |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        npc = (
+            f"{r.numpy.ms()} | {ratio(r.numpy, r.t1)} | {ratio(r.numpy, r.tn)}"
+            if r.numpy
+            else "- | - | -"
+        )
+        out.append(
+            f"| {r.model} | {r.kernel} | {r.t1.ms()} | {r.tn.ms()} | {ratio(r.t1, r.tn)} | "
+            f"{npc} | {r.fl1.ms()} | {ratio(r.t1, r.fl1)} | {r.fln.ms()} | "
+            f"{ratio(r.tn, r.fln)} |"
+        )
+    out += [
+        "",
+        f"Thread scaling, fresh output arrays (as `evaluate` returns them) against `out=` "
+        f"(preallocated, already touched), and the floor with {threads} threads:",
+        "",
+        f"| model | kernel | 1T | {nt} | {nt}/1T | out= 1T | out= {nt} | out= {nt}/1T | "
+        f"floor 1T | floor {nt} | floor {nt}/1T | floor out= 1T | floor out= {nt} | "
+        f"floor out= {nt}/1T | fx, fy 1T | fx, fy / its floor |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        out.append(
+            f"| {r.model} | {r.kernel} | {r.t1.ms()} | {r.tn.ms()} | {ratio(r.t1, r.tn)} | "
+            f"{r.o1.ms()} | {r.on.ms()} | {ratio(r.o1, r.on)} | {r.fl1.ms()} | "
+            f"{r.fln.ms()} | {ratio(r.fl1, r.fln)} | {r.flo1.ms()} | {r.flon.ms()} | "
+            f"{ratio(r.flo1, r.flon)} | {r.f2.ms()} | {ratio(r.f2, r.fl2)} |"
+        )
+    out += [
+        "",
+        f"Times: median [min-max] of the timed runs, for {n} points; ratios: of the medians. "
+        f"1T = `evaluate(..., threads=1)`, {nt} = `threads=None` (all {threads} cores, "
+        "rayon's pool); numpy = the expert numpy form (one thread), numpy/1T > 1: tiretrac "
+        "faster; floor = streaming the bytes one evaluation moves (2 float64 inputs, every "
+        "output array), 1T/floor = 1: at the floor. `out=`: into preallocated arrays "
+        "(no allocation, no first-touch page faults); `fx, fy`: `outputs=(\"fx\", \"fy\")` "
+        "against its own floor (2 in, 2 out).",
+    ]
+    return "\n".join(out)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -788,9 +928,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeat", type=int, default=7, help="timed runs per entry (default 7)")
     ap.add_argument("--subset", type=int, default=20_000, help="points of the Python loops")
     ap.add_argument("--models", nargs="*", default=list(tt.MODELS), help="registry names")
+    ap.add_argument(
+        "--kernel",
+        default=tt.DEFAULT_KERNEL,
+        help=f"batch kernel of evaluate: one of {', '.join(tt.KERNELS)} (this CPU), or 'all' "
+        f"for each of them (default: the detected one, {tt.DEFAULT_KERNEL})",
+    )
     ap.add_argument("--floor-block", type=int, default=16384,
                     help="points per block of the memory floor (default 16384)")
     args = ap.parse_args(argv)
+    kernels = list(tt.KERNELS) if args.kernel == "all" else [args.kernel]
+    for k in kernels:
+        if k not in tt.KERNELS:
+            ap.error(f"--kernel {k}: this CPU runs {', '.join(tt.KERNELS)} (or 'all')")
 
     sx, alpha = grid(args.points)
     n = sx.size
@@ -798,101 +948,106 @@ def main(argv: list[str] | None = None) -> int:
     sub = slice(None, None, step)
     sx_s, alpha_s = sx[sub].copy(), alpha[sub].copy()
     m = sx_s.size
-    cores = os.cpu_count()
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    threads = int(os.environ.get("RAYON_NUM_THREADS") or cores or 1)
+    load_start = load()
     print(f"tiretrac {tt.__version__}, numpy {np.__version__}, Python {platform.python_version()}")
-    print(f"{platform.processor() or platform.machine()}, os.cpu_count() = {cores}")
+    print(f"{platform.processor() or platform.machine()}, {cores} cores; kernels {tt.KERNELS}, "
+          f"default {tt.DEFAULT_KERNEL}; timing {', '.join(kernels)}; all threads = {threads}")
     env = {k: v for k, v in os.environ.items() if k.startswith(("OPENBLAS", "OMP_", "MKL", "RAYON"))}
     print(f"environment: {env or 'no OPENBLAS/OMP/MKL/RAYON variables'} (numpy ufuncs ignore them)")
     print(f"grid: {n} points (sx -1..1 incl. lock, alpha -20..20 deg, fz {FZ}, v {V}); "
-          f"Python loops on {m} of them, scaled x{n / m:.0f}; median (min) of {args.repeat} runs")
+          f"Python loops on {m} of them, scaled x{n / m:.0f}; median [min-max] of "
+          f"{args.repeat} runs; load average {load_start} (1/5/15 min)")
 
-    summary = []
+    rows: list[Row] = []
+    block = args.floor_block
 
-    def floor_time(outputs: tuple[str, ...]) -> tuple[float, float]:
-        """(median, min) time of the memory floor for ``outputs``; measured again for
-        every model, next to its own timings, so that the ratio sees the same load."""
-        check_floor(sx, alpha, outputs, args.floor_block)
-        med, fmin = timed(lambda: memory_floor(sx, alpha, outputs, args.floor_block), args.repeat)
-        print(f"memory floor: {len(outputs)} outputs, {floor_bytes(outputs)} bytes/point, "
-              f"{floor_bytes(outputs) * n / med / 1e9:.1f} GB/s")
-        return med, fmin
+    def floor(outputs: tuple[str, ...], nthreads: int, out: dict | None = None) -> Timing:
+        check_floor(sx, alpha, outputs, block, nthreads)
+        return timed(
+            lambda: memory_floor(sx, alpha, outputs, block, out, threads=nthreads), args.repeat
+        )
 
     for name in args.models:
         model = tt.MODELS[name](tt.TireParams.fr70_14())
         p = P.of(model.tire)
         ref = model.evaluate(sx, alpha, FZ, V, threads=1)
         modes = np.bincount(ref.mode, minlength=7)
-        print(f"\n== {name}: modes {dict((tt.TractionMode(i).name, int(c)) for i, c in enumerate(modes) if c)}")
-        rows: list[tuple[str, float, float]] = []
-        med1, min1 = timed(lambda: model.evaluate(sx, alpha, FZ, V, threads=1), args.repeat)
-        rows.append(("tiretrac 1 thread", med1, min1))
-        medn, minn = timed(lambda: model.evaluate(sx, alpha, FZ, V, threads=None), args.repeat)
-        rows.append((f"tiretrac {cores} threads", medn, minn))
-        med_np = None
+        print(f"\n== {name}: modes "
+              f"{dict((tt.TractionMode(i).name, int(c)) for i, c in enumerate(modes) if c)}")
+        entries: list[tuple[str, Timing]] = []
+        numpy_t = None
         if name in NUMPY:
             got = NUMPY[name](p, sx, alpha, FZ, V)
             print(f"numpy agrees with tiretrac: {check(name, got, ref, p)}")
-            med_np, min_np = timed(lambda: NUMPY[name](p, sx, alpha, FZ, V), args.repeat)
-            rows.append(("numpy", med_np, min_np))
-        med_py = None
+            numpy_t = timed(lambda: NUMPY[name](p, sx, alpha, FZ, V), args.repeat)
+            entries.append(("numpy", numpy_t))
         ref_s = model.evaluate(sx_s, alpha_s, FZ, V)
         if name in POINT:
             check_points(name, python_loop(name, p, sx_s, alpha_s), ref_s, p)
-            t, tmin = timed(lambda: python_loop(name, p, sx_s, alpha_s), max(3, args.repeat // 2))
-            med_py = t * n / m
-            rows.append(("python loop (scaled)", med_py, tmin * n / m))
-        t, tmin = timed(lambda: scalar_calls(model, sx_s, alpha_s), max(3, args.repeat // 2))
-        per_call = t / m
-        rows.append(("tiretrac scalar calls (scaled)", t * n / m, tmin * n / m))
-        med_fl, min_fl = floor_time(output_names(model))
-        rows.append(("memory floor (1 thread)", med_fl, min_fl))
-        # The forces only, against their own floor.
-        forces = ("fx", "fy")
-        r2 = model.evaluate(sx, alpha, FZ, V, threads=1, outputs=forces)
-        for f in forces:
-            assert (getattr(r2, f).view(np.uint64) == getattr(ref, f).view(np.uint64)).all(), f
-        med2, min2 = timed(lambda: model.evaluate(sx, alpha, FZ, V, threads=1, outputs=forces),
-                           args.repeat)
-        rows.append(("tiretrac 1 thread, fx, fy only", med2, min2))
-        med_fl2, min_fl2 = floor_time(forces)
-        rows.append(("memory floor, fx, fy only", med_fl2, min_fl2))
-        # Preallocated outputs (no allocation, no first-touch page faults).
-        pre = new_outputs(n, output_names(model))
-        med3, min3 = timed(lambda: model.evaluate(sx, alpha, FZ, V, threads=1, out=pre),
-                           args.repeat)
-        rows.append(("tiretrac 1 thread, out=", med3, min3))
-        med_fl3, min_fl3 = timed(
-            lambda: memory_floor(sx, alpha, output_names(model), args.floor_block, pre),
-            args.repeat,
-        )
-        rows.append(("memory floor, out=", med_fl3, min_fl3))
-        for label, med, mn in rows:
-            print(f"  {label:32s} {fmt(med)} ({fmt(mn).strip()})   {med / n * 1e9:7.1f} ns/point")
-        print(f"  scalar call: {per_call * 1e6:.3f} us per evaluate(float, float, float, float)")
-        print(f"  threads: {med1 / medn:.2f}x faster with {cores} threads than with 1")
-        if med_np is not None:
-            print(f"  vs numpy: {med_np / med1:.2f}x (1 thread), {med_np / medn:.2f}x ({cores} threads)")
-        if med_py is not None:
-            print(f"  vs python loop: {med_py / med1:.0f}x (1 thread)")
-        print(f"  vs memory floor: {med1 / med_fl:.2f}x the floor (1 thread), "
-              f"{medn / med_fl:.2f}x ({cores} threads); fx, fy only {med2 / med_fl2:.2f}x "
-              f"its floor, out= {med3 / med_fl3:.2f}x its floor")
-        print(f"  fx, fy only: {med1 / med2:.2f}x faster than every output; "
-              f"out=: {med1 / med3:.2f}x faster than fresh arrays")
-        summary.append((name, med1, medn, med_np, med_py, per_call, med_fl, med2, med_fl2))
+            t = timed(lambda: python_loop(name, p, sx_s, alpha_s), max(3, args.repeat // 2))
+            entries.append(("python loop (scaled)", t.scaled(n / m)))
+        calls = timed(lambda: scalar_calls(model, sx_s, alpha_s), max(3, args.repeat // 2))
+        entries.append(("tiretrac scalar calls (scaled)", calls.scaled(n / m)))
+        outs = output_names(model)
+        pre = new_outputs(n, outs)
+        fl = {
+            "fl1": floor(outs, 1),
+            "fln": floor(outs, threads),
+            "flo1": floor(outs, 1, pre),
+            "flon": floor(outs, threads, pre),
+            "fl2": floor(("fx", "fy"), 1),
+        }
+        print(f"memory floor: {len(outs)} outputs, {floor_bytes(outs)} bytes/point, "
+              f"{floor_bytes(outs) * n / fl['fl1'].median / 1e9:.1f} GB/s on 1 thread, "
+              f"{floor_bytes(outs) * n / fl['fln'].median / 1e9:.1f} GB/s on {threads}")
+        for label, key in [("memory floor 1T", "fl1"), (f"memory floor {threads}T", "fln"),
+                           ("memory floor 1T, out=", "flo1"),
+                           (f"memory floor {threads}T, out=", "flon"),
+                           ("memory floor 1T, fx, fy only", "fl2")]:
+            entries.append((label, fl[key]))
+        for kernel in kernels:
+            r = model.evaluate(sx, alpha, FZ, V, threads=None, kernel=kernel)
+            for f in output_names(model):
+                assert np.array_equal(getattr(r, f), getattr(ref, f), equal_nan=True), (kernel, f)
+            forces = ("fx", "fy")
+            r2 = model.evaluate(sx, alpha, FZ, V, threads=1, outputs=forces, kernel=kernel)
+            for f in forces:
+                assert (getattr(r2, f).view(np.uint64) == getattr(ref, f).view(np.uint64)).all()
 
-    print("\nsummary (medians; np/1T = numpy / tiretrac, > 1: tiretrac faster; "
-          "1T/fl = tiretrac / memory floor, 1: at the floor)")
-    print(f"{'model':12s} {'1 thread':>10s} {'N threads':>10s} {'speedup':>8s} {'numpy':>10s} "
-          f"{'np/1T':>7s} {'np/NT':>7s} {'floor':>10s} {'1T/fl':>7s} {'NT/fl':>7s} "
-          f"{'py/1T':>7s} {'call us':>8s} {'fx,fy':>10s} {'1T/fxfy':>7s} {'fxfy/fl':>7s}")
-    for name, t1, tn, tnp, tpy, call, tfl, t2, tfl2 in summary:
-        npr = f"{tnp / t1:7.2f} {tnp / tn:7.2f}" if tnp else f"{'-':>7s} {'-':>7s}"
-        nps = f"{tnp * 1e3:8.1f}ms" if tnp else f"{'-':>10s}"
-        pyr = f"{tpy / t1:7.0f}" if tpy else f"{'-':>7s}"
-        print(f"{name:12s} {t1 * 1e3:8.1f}ms {tn * 1e3:8.1f}ms {t1 / tn:8.2f} {nps} {npr} "
-              f"{tfl * 1e3:8.1f}ms {t1 / tfl:7.2f} {tn / tfl:7.2f} {pyr} {call * 1e6:8.3f} "
-              f"{t2 * 1e3:8.1f}ms {t1 / t2:7.2f} {t2 / tfl2:7.2f}")
+            def ev(nthreads: int | None, **kw: Any) -> Callable[[], object]:
+                return lambda: model.evaluate(sx, alpha, FZ, V, threads=nthreads, kernel=kernel,
+                                              **kw)
+
+            row = Row(
+                model=name,
+                kernel=kernel,
+                t1=timed(ev(1), args.repeat),
+                tn=timed(ev(None), args.repeat),
+                o1=timed(ev(1, out=pre), args.repeat),
+                on=timed(ev(None, out=pre), args.repeat),
+                f2=timed(ev(1, outputs=forces), args.repeat),
+                numpy=numpy_t,
+                **fl,
+            )
+            rows.append(row)
+            entries += [
+                (f"tiretrac {kernel} 1T", row.t1),
+                (f"tiretrac {kernel} {threads}T", row.tn),
+                (f"tiretrac {kernel} 1T, out=", row.o1),
+                (f"tiretrac {kernel} {threads}T, out=", row.on),
+                (f"tiretrac {kernel} 1T, fx, fy only", row.f2),
+            ]
+        for label, t in entries:
+            print(f"  {label:36s} {t.ms():>26s} ms  {t.median / n * 1e9:7.1f} ns/point")
+        print(f"  scalar call: {calls.median / m * 1e6:.3f} us per "
+              "evaluate(float, float, float, float)")
+
+    print(f"\n## Summary\n\n`python {' '.join(sys.argv)}`; {n} points, {args.repeat} timed "
+          f"runs per entry; load average {load_start} at the start, {load()} at the end "
+          f"(1/5/15 min; {cores} cores).\n")
+    print(tables(rows, threads, n))
     return 0
 
 
