@@ -57,6 +57,7 @@ import argparse
 import math
 import os
 import platform
+import resource
 import statistics
 import sys
 import time
@@ -844,6 +845,14 @@ def timed(f: Callable[[], object], repeat: int) -> Timing:
     return Timing(tuple(times))
 
 
+def page_faults(f: Callable[[], object]) -> int:
+    """Minor page faults of the process during one ``f()`` (first touches of fresh
+    memory; 0 into memory already touched)."""
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+    f()
+    return resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before
+
+
 def ratio(a: Timing, b: Timing) -> str:
     """``a / b`` of the medians."""
     return f"{a.median / b.median:.2f}x"
@@ -1032,6 +1041,9 @@ def main(argv: list[str] | None = None) -> int:
                 **fl,
             )
             rows.append(row)
+            print(f"  {kernel}: minor page faults per call {page_faults(ev(1))} (1T), "
+                  f"{page_faults(ev(None))} ({threads}T), {page_faults(ev(1, out=pre))} "
+                  f"(out=); floor {page_faults(lambda: memory_floor(sx, alpha, outs, block))}")
             entries += [
                 (f"tiretrac {kernel} 1T", row.t1),
                 (f"tiretrac {kernel} {threads}T", row.tn),

@@ -89,8 +89,13 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 pub const PARALLEL_MIN_POINTS: usize = 32_768;
 
 /// Chunks per thread: the traction modes differ in cost (lock is cheaper than partial
-/// sliding), so a few chunks per thread let work stealing even out the threads.
-const CHUNKS_PER_THREAD: usize = 4;
+/// sliding), so several chunks per thread let work stealing even out the threads.
+/// Measured on the 1e6-point grid of `benches/python/bench.py` (one-thread time of each
+/// chunk, `out=`): the chunks' costs differ by up to 1.29x (max / mean), which bounds
+/// the two-thread speedup of in-order scheduling at 1.92-1.97x with 4 chunks per thread
+/// and 1.98-2.00x with 16 (chunks of about 31000 points, far above rayon's per-task
+/// cost of a few microseconds).
+const CHUNKS_PER_THREAD: usize = 16;
 
 /// How many threads an array evaluation may use (the `threads=` keyword).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
