@@ -172,6 +172,26 @@ impl Executor {
     }
 }
 
+/// The elements of `view` in C order, copied row by row (along the last axis): the
+/// element iterator of a dynamic-dimension view steps a heap-held multi-index per
+/// element, about 45 ns, against a few for a row's one-dimensional loop. Measured: two
+/// broadcast 1000 x 1000 inputs (`sx[:, None]`, `alpha[None, :]`) made HSRI-NBS-I's
+/// evaluation take 143 ms against 54 ms for contiguous ones before.
+fn c_order_copy(view: &ArrayViewD<'_, f64>) -> Vec<f64> {
+    let mut out = Vec::with_capacity(view.len());
+    if view.ndim() == 0 {
+        out.extend(view.iter().copied());
+        return out;
+    }
+    for row in view.rows() {
+        match row.as_slice() {
+            Some(s) => out.extend_from_slice(s),
+            None => out.extend(row.iter().copied()),
+        }
+    }
+    out
+}
+
 /// One input column: a broadcast scalar, a borrowed C-contiguous slice, or a C-order
 /// copy of any other layout (strided, reversed, broadcast along some axes).
 pub enum ColumnData<'a> {
@@ -199,7 +219,7 @@ impl<'a> ColumnData<'a> {
         }
         match view.as_slice() {
             Some(slice) => ColumnData::Slice(slice),
-            None => ColumnData::Owned(view.iter().copied().collect()),
+            None => ColumnData::Owned(c_order_copy(view)),
         }
     }
 
