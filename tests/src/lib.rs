@@ -273,7 +273,8 @@ pub const SAKAI_FRICTION_HULL: FrictionBound = FrictionBound {
 };
 
 fn sakai_utilization(tire: &TireParams, op: &OperatingPoint, t: &Traction) -> f64 {
-    use tiretrac_core::{regions::adhesion_region, Pressure, Slip};
+    use tiretrac_core::regions::{Adhesion, RegionValue};
+    use tiretrac_core::{Pressure, Slip};
     let slip = Slip::new(op, tire);
     let limit = Pressure::Parabolic.adhesion_limit(
         tire.static_friction(),
@@ -281,7 +282,7 @@ fn sakai_utilization(tire: &TireParams, op: &OperatingPoint, t: &Traction) -> f6
         tire.contact_length(),
         slip.slip_modulus,
     );
-    let fxa = adhesion_region(tire, &slip, limit).fx;
+    let fxa = Adhesion { tire, slip, limit }.integral().fx;
     let friction_limited = Traction {
         fy: t.fy - slip.sy * fxa,
         ..*t

@@ -4,7 +4,7 @@
 mod transition_support;
 
 use tiretrac_core::quadrature::integrate;
-use tiretrac_core::regions::{carcass_moment, sliding_region};
+use tiretrac_core::regions::{carcass_moment, RegionValue, Sliding, SlidingStress};
 use tiretrac_core::{
     AnyModel, HsriNbs3, OperatingPoint, Pressure, Region, TireParams, TractionMode, TractionModel,
 };
@@ -183,7 +183,8 @@ fn statement_12_transition_without_adhesion_is_full_sliding() {
                 let mu = m.friction(&o);
                 let h = o.sx.hypot(o.alpha.tan());
                 let friction = (mu * o.sx / h, mu * o.alpha.tan() / h);
-                let full = sliding_region(&tire, Pressure::Parabolic, o.fz, friction, 0.0);
+                let stress = SlidingStress::new(&tire, Pressure::Parabolic, o.fz, friction);
+                let full = Sliding { stress, start: 0.0 }.integral();
                 let mz = full.mz + carcass_moment(fx, fy, 1000.0, 500.0);
                 let mz_scale = o.fz * tire.contact_length();
                 assert!(

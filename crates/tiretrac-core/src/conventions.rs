@@ -472,13 +472,18 @@ mod tests {
         // for alpha > 0 (travel to the right), and it turns the wheel toward the travel
         // direction, i.e. clockwise seen from above.
         use crate::pressure::Pressure;
-        use crate::regions::adhesion_region;
+        use crate::regions::{Adhesion, RegionValue};
         use crate::{Slip, TireParams};
         let tire = TireParams::fr70_14();
         let op = OperatingPoint::new(0.0, 0.02, 1000.0, 25.0);
         let slip = Slip::new(&op, &tire);
         let lim = Pressure::Uniform.adhesion_limit(1.0, 1000.0, 7.5, slip.slip_modulus);
-        let mz = adhesion_region(&tire, &slip, lim).mz;
+        let adhesion = Adhesion {
+            tire: &tire,
+            slip,
+            limit: lim,
+        };
+        let mz = adhesion.integral().mz;
         assert!(mz > 0.0);
         let w = World {
             speed: 25.0,

@@ -660,7 +660,7 @@ fn hsri_nbs_1_lanes(
     let complete = two_s.simd_le(grip);
     let a = complete.select(one, grip / two_s);
     let qa = complete.select(two_s / l, grip / l);
-    // Adhesion region 0..a (regions::adhesion_region), then the frozen sliding region.
+    // Adhesion region 0..a (regions::Adhesion), then the frozen sliding region.
     let (ex, ey) = slip.stress_direction;
     let f = f64x4::splat(-0.5) * l * qa * a;
     let has_adhesion = a.simd_gt(zero);

@@ -529,7 +529,9 @@ impl ContactPatchModel {
         };
         let frozen = self.pieces.sliding == SlidingStress::FrozenDisplacement;
         let sliding = if frozen {
-            Piece::Frozen(FrozenSliding { tire, slip, limit })
+            Piece::Frozen(FrozenSliding {
+                adhesion: Adhesion { tire, slip, limit },
+            })
         } else if simplified {
             Piece::Relaxing(relaxing)
         } else {

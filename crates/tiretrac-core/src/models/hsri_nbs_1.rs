@@ -41,11 +41,9 @@ impl ContactModel for Pieces {
     ) -> Contact<impl Regions<T>, T> {
         let (tire, slip) = (at.tire, *at.slip);
         let limit = adhesion_limit(at);
+        let adhesion = Adhesion { tire, slip, limit };
         Contact {
-            regions: (
-                Adhesion { tire, slip, limit },
-                FrozenSliding { tire, slip, limit },
-            ),
+            regions: (adhesion, FrozenSliding { adhesion }),
             pressure: HsriNbs1::PRESSURE,
             adhesion_limit: limit,
             transition_limit: limit.fraction,

@@ -20,9 +20,9 @@
 //!   `e = (Cs sx, Calpha sy)/|.|`;
 //! - `Fxs = -mu Fz cos theta (1 - xi_s/L)`, `Fys = -mu Fz sin theta (1 - xi_s/L)`.
 //!
-//! Moment: the region terms of [`adhesion_region`](crate::regions::adhesion_region),
-//! [`linear_transition_region`](crate::regions::transition::linear_transition_region),
-//! [`sliding_region`](crate::regions::sliding_region) plus [`carcass_moment`](crate::regions::carcass_moment).
+//! Moment: the region terms of [`Adhesion`](crate::regions::Adhesion),
+//! [`LinearTransition`](crate::regions::LinearTransition),
+//! [`Sliding`](crate::regions::Sliding) plus [`carcass_moment`](crate::regions::carcass_moment).
 //! Derivation: `docs/derivations/02-hsri-nbs-2.md`.
 
 use crate::kernel::Given;

@@ -58,11 +58,27 @@ pub trait RegionField<T: Scalar = f64> {
 /// closed-form [`Pressure`]. Every implementation is tested against quadrature of its
 /// own field.
 pub trait RegionValue<T: Scalar = f64>: RegionField<T> {
-    /// The closed-form integrals over the region (zero for an empty region), and without
+    /// Whether the region is empty (ends where it starts, or before).
+    fn is_empty(&self) -> T::Mask;
+
+    /// The closed-form integrals over the region, which is not empty, and without
     /// `MOMENT` only its forces: the moment is then not computed and left zero (a region
     /// whose moment is plain arithmetic may compute it anyway; the compiler drops it when
     /// unused).
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T>;
+    fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T>;
+
+    /// The closed-form integrals over the region, zero for an empty one:
+    /// [`nonempty_integral`](RegionValue::nonempty_integral) unless
+    /// [`is_empty`](RegionValue::is_empty).
+    #[inline(always)]
+    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
+        T::branch(
+            self.is_empty(),
+            RegionForces::zero,
+            #[inline(always)]
+            || self.nonempty_integral::<MOMENT>(),
+        )
+    }
 
     /// The closed-form integrals over the region:
     /// [`integral_with`](RegionValue::integral_with) with the moment.
@@ -335,15 +351,10 @@ mod tests {
                 let what = |r: &str| format!("{r} {p:?} {sx} {deg}");
                 let tire = &tire;
                 let a0 = limit.fraction;
+                let adhesion = Adhesion { tire, slip, limit };
+                field_equals_integral(&adhesion, (0.0, a0), tire, fz, &what("adh"));
                 field_equals_integral(
-                    &Adhesion { tire, slip, limit },
-                    (0.0, a0),
-                    tire,
-                    fz,
-                    &what("adh"),
-                );
-                field_equals_integral(
-                    &FrozenSliding { tire, slip, limit },
+                    &FrozenSliding { adhesion },
                     (a0, 1.0),
                     tire,
                     fz,

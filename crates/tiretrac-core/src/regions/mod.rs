@@ -1,13 +1,15 @@
-//! Contributions of the contact regions to the forces and the aligning moment, as pure
-//! functions shared by the models (report eq. 21-27 and their region-wise closed forms).
+//! The contact regions as values shared by the models (report eq. 21-27 and their
+//! region-wise closed forms).
 //!
-//! Every function returns the region's [`RegionForces`]: `Fx = -int qx`, `Fy = -int qy`
-//! and the tread part of eq. (25), `Mz = -int [(L/2 - xi - u) qy + v qx] dxi`. A model
-//! adds the regions it has and the carcass term [`carcass_moment`]. The transition region
-//! between adhesion and fully developed sliding (HSRI-NBS-II, III), its limit and the
-//! three-region assembly are in [`transition`]. Regions whose displacement is prescribed
-//! for the moment rather than derived from the stress (Sakai, Figure 21) are in
-//! [`prescribed`].
+//! Each region is one value that gives its pointwise field ([`RegionField`]: stresses
+//! and displacements at `xi`, for any pressure shape) and the closed form of that field's
+//! integrals ([`RegionValue`]: its [`RegionForces`], `Fx = -int qx`, `Fy = -int qy` and
+//! the tread part of eq. (25), `Mz = -int [(L/2 - xi - u) qy + v qx] dxi`), each tested
+//! against quadrature of the other. A model adds the regions it has and the carcass term
+//! [`carcass_moment`] ([`contact`]). The transition region between adhesion and fully
+//! developed sliding (HSRI-NBS-II, III), its limit and the three-region assembly are in
+//! [`transition`]. Regions whose displacement is prescribed for the moment rather than
+//! derived from the stress (Sakai, Figure 21) are in [`prescribed`].
 
 pub mod contact;
 pub mod prescribed;
@@ -16,7 +18,7 @@ pub mod transition;
 use core::ops::Add;
 
 pub use contact::{region_at, Carcass, Contact, RegionField, RegionValue, Regions, TreadPoint};
-pub use prescribed::{linear_region, relaxing_sliding_region, LinearRegion, RelaxingSliding};
+pub use prescribed::{LinearRegion, RelaxingSliding};
 pub use transition::{LinearTransition, ParabolicTransition};
 
 use crate::params::{TireParams, TireValues};
@@ -133,159 +135,17 @@ fn scaled_product(factors: impl Iterator<Item = f64>) -> f64 {
     libm::scalbn(mantissa, exponent)
 }
 
-/// Adhesion region `0 <= xi <= xi_a` (eq. 33-37 and the adhesion terms of eq. 64-65, 71-72).
-///
-/// Displacements grow linearly, `u = xi sx/(1-sx)`, `v = xi sy/(1-sx)`, stresses
-/// `q = (w kx u, w ky v)`, so `q(xi) = q_a (xi/xi_a) e` with `e` the
-/// [`Slip::stress_direction`] and `q_a` the adhesion-limit stress. Integrated:
+/// The adhesion region `0 <= xi <= xi_a` as a value: the tread tip sticks to the road,
+/// `u = xi sx/(1-sx)`, `v = xi sy/(1-sx)` (eq. 13-14), `q = (w kx u, w ky v)`, so
+/// `q(xi) = q_a (xi/xi_a) e` with `e` the [`Slip::stress_direction`] and `q_a` the
+/// adhesion-limit stress (eq. 33-37 and the adhesion terms of eq. 64-65, 71-72).
+/// Integrated, with `a = xi_a / L`:
 ///
 /// - `Fxa = -(L/2) q_a a e_x`, `Fya = -(L/2) q_a a e_y` (`= -Cs sx/(1-sx) a^2`, ...),
 /// - `Mza = -L^2 q_a e_y (a/4 - a^2/3) - (L/3)(1/(w ky) - 1/(w kx)) q_a^2 e_x e_y a`,
 ///
-/// with `a = xi_a / L`. Written with `q_a` (finite at lock) instead of `sx/(1-sx)`.
-#[inline(always)]
-#[must_use]
-pub fn adhesion_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    slip: &Slip<T>,
-    limit: AdhesionLimit<T>,
-) -> RegionForces<T> {
-    adhesion_region_with::<T, true>(tire, slip, limit)
-}
-
-/// [`adhesion_region`]; without `MOMENT` the forces only (moment not computed, zero).
-#[inline(always)]
-pub(crate) fn adhesion_region_with<T: Scalar, const MOMENT: bool>(
-    tire: &impl TireValues<T>,
-    slip: &Slip<T>,
-    limit: AdhesionLimit<T>,
-) -> RegionForces<T> {
-    let a = limit.fraction;
-    T::branch(
-        a.is_le(T::cst(0.0)),
-        RegionForces::zero,
-        #[inline(always)]
-        || {
-            let l = tire.contact_length();
-            let (kx, ky) = tread_stiffness(tire);
-            let (ex, ey) = slip.stress_direction;
-            let qa = limit.stress;
-            let one = T::cst(1.0);
-            let f = l * -0.5 * qa * a;
-            RegionForces {
-                fx: f * ex,
-                fy: f * ey,
-                mz: if MOMENT {
-                    -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
-                        - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a])
-                } else {
-                    T::cst(0.0)
-                },
-            }
-        },
-    )
-}
-
-/// Sliding region `xi_a < xi <= L` with the tread displacement frozen at its
-/// adhesion-limit value (HSRI-NBS-I, eq. 28-29): uniform stress `q_a e`.
-///
-/// - `Fxs = -q_a e_x L (1 - a)`, `Fys = -q_a e_y L (1 - a)`,
-/// - `Mzs = q_a L (1 - a) [e_y (L a / 2 + u_a) - e_x v_a]`, `(u_a, v_a) = q_a (e_x/(w kx), e_y/(w ky))`.
-///
-/// The report derives no aligning moment from this field ("the sliding region
-/// approximations ... do not allow a reasonable equation"); the moment integral is
-/// still returned here so that the field and its integral stay checkable.
-#[inline(always)]
-#[must_use]
-pub fn frozen_sliding_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    slip: &Slip<T>,
-    limit: AdhesionLimit<T>,
-) -> RegionForces<T> {
-    let a = limit.fraction;
-    T::branch(
-        a.is_ge(T::cst(1.0)),
-        RegionForces::zero,
-        #[inline(always)]
-        || {
-            let l = tire.contact_length();
-            let (kx, ky) = tread_stiffness(tire);
-            let (ex, ey) = slip.stress_direction;
-            let qa = limit.stress;
-            let (ua, va) = (qa * ex / kx, qa * ey / ky);
-            let len = l * (T::cst(1.0) - a);
-            RegionForces {
-                fx: -qa * ex * len,
-                fy: -qa * ey * len,
-                mz: qa * len * (ey * (l * 0.5 * a + ua) - ex * va),
-            }
-        },
-    )
-}
-
-/// Fully developed sliding region `xi_0 <= xi <= L` with a sliding stress proportional
-/// to the pressure along a fixed direction: `w q = (Fz/L) p(xi/L) (m_x, m_y)`, and the
-/// elastic tread displacement that stress produces, `u = w qx/(w kx)`, `v = w qy/(w ky)`.
-///
-/// The "friction vector" `m` is the model's choice: HSRI-NBS-II/III
-/// `mu (cos theta, sin theta)` (opposing the sliding velocity, eq. 52); Goodyear
-/// `mu0 e` (opposing the slip-modulus vector, eq. 82); Sakai `(mu_x cos theta,
-/// mu_y sin theta)` (orthotropic). With `t0 = xi_0 / L`, `P0`, `P1`, `Q` the
-/// [`Pressure`] integrals `int p`, `int t p`, `int p^2`:
-///
-/// - `Fxs = -Fz m_x (1 - P0(t0))`, `Fys = -Fz m_y (1 - P0(t0))`,
-/// - `Mzs = -Fz m_y L [(1 - P0(t0))/2 - (P1(1) - P1(t0))]
-///          + (Fz^2/L) m_x m_y (1/(w kx) - 1/(w ky)) (Q(1) - Q(t0))`.
-#[inline(always)]
-#[must_use]
-pub fn sliding_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    pressure: Pressure,
-    fz: T,
-    friction: (T, T),
-    start: T,
-) -> RegionForces<T> {
-    sliding_region_with::<T, true>(tire, pressure, fz, friction, start)
-}
-
-/// [`sliding_region`]; without `MOMENT` the forces only (moment not computed, zero).
-#[inline(always)]
-pub(crate) fn sliding_region_with<T: Scalar, const MOMENT: bool>(
-    tire: &impl TireValues<T>,
-    pressure: Pressure,
-    fz: T,
-    friction: (T, T),
-    start: T,
-) -> RegionForces<T> {
-    T::branch(
-        start.is_ge(T::cst(1.0)),
-        RegionForces::zero,
-        #[inline(always)]
-        || {
-            let l = tire.contact_length();
-            let (kx, ky) = tread_stiffness(tire);
-            let (mx, my) = friction;
-            let one = T::cst(1.0);
-            let load = one - pressure.moment0(start);
-            let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
-            let sq = pressure.square_integral(one) - pressure.square_integral(start);
-            RegionForces {
-                fx: -fz * mx * load,
-                fy: -fz * my * load,
-                mz: if MOMENT {
-                    -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq])
-                } else {
-                    T::cst(0.0)
-                },
-            }
-        },
-    )
-}
-
-/// The adhesion region `0 <= xi <= xi_a` as a value: the tread tip sticks to the road,
-/// `u = xi sx/(1-sx)`, `v = xi sy/(1-sx)` (eq. 13-14), `q = (w kx u, w ky v)`; integral
-/// [`adhesion_region`].
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// written with `q_a` (finite at lock) instead of `sx/(1-sx)`.
+#[derive(Debug, PartialEq)]
 pub struct Adhesion<'a, T = f64, P = TireParams> {
     /// The tire.
     pub tire: &'a P,
@@ -295,10 +155,39 @@ pub struct Adhesion<'a, T = f64, P = TireParams> {
     pub limit: AdhesionLimit<T>,
 }
 
+// Copy whatever the tire values' type (it is held by reference).
+impl<T: Copy, P> Clone for Adhesion<'_, T, P> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T: Copy, P> Copy for Adhesion<'_, T, P> {}
+
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Adhesion<'_, T, P> {
     #[inline(always)]
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        adhesion_region_with::<T, MOMENT>(self.tire, &self.slip, self.limit)
+    fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let a = self.limit.fraction;
+        let l = self.tire.contact_length();
+        let (kx, ky) = tread_stiffness(self.tire);
+        let (ex, ey) = self.slip.stress_direction;
+        let qa = self.limit.stress;
+        let one = T::cst(1.0);
+        let f = l * -0.5 * qa * a;
+        RegionForces {
+            fx: f * ex,
+            fy: f * ey,
+            mz: if MOMENT {
+                -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
+                    - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a])
+            } else {
+                T::cst(0.0)
+            },
+        }
+    }
+
+    #[inline(always)]
+    fn is_empty(&self) -> T::Mask {
+        self.limit.fraction.is_le(T::cst(0.0))
     }
 }
 
@@ -317,23 +206,44 @@ impl<T: Scalar, P: TireValues<T>> RegionField<T> for Adhesion<'_, T, P> {
     }
 }
 
-/// HSRI-NBS-I's sliding region `xi_a < xi <= L` as a value: the displacement frozen at
-/// its adhesion-limit value (eq. 28-29), uniform stress `q_a e`; integral
-/// [`frozen_sliding_region`].
+/// HSRI-NBS-I's sliding region `xi_a < xi <= L` behind an adhesion region, as a value:
+/// the tread displacement frozen at its adhesion-limit value (eq. 28-29), uniform
+/// stress `q_a e`:
+///
+/// - `Fxs = -q_a e_x L (1 - a)`, `Fys = -q_a e_y L (1 - a)`,
+/// - `Mzs = q_a L (1 - a) [e_y (L a / 2 + u_a) - e_x v_a]`, `(u_a, v_a) = q_a (e_x/(w kx), e_y/(w ky))`.
+///
+/// The report derives no aligning moment from this field ("the sliding region
+/// approximations ... do not allow a reasonable equation"); the moment integral is
+/// still computed here so that the field and its integral stay checkable.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FrozenSliding<'a, T = f64, P = TireParams> {
-    /// The tire.
-    pub tire: &'a P,
-    /// The slip state (its stress direction `e`).
-    pub slip: Slip<T>,
-    /// The adhesion limit (the region's start and the stress `q_a`).
-    pub limit: AdhesionLimit<T>,
+pub struct FrozenSliding<'a, T: Copy = f64, P = TireParams> {
+    /// The adhesion region ahead (tire, slip state and the limit: the region's start
+    /// and the stress `q_a`).
+    pub adhesion: Adhesion<'a, T, P>,
 }
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for FrozenSliding<'_, T, P> {
     #[inline(always)]
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        frozen_sliding_region(self.tire, &self.slip, self.limit)
+    fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let Adhesion { tire, slip, limit } = self.adhesion;
+        let a = limit.fraction;
+        let l = tire.contact_length();
+        let (kx, ky) = tread_stiffness(tire);
+        let (ex, ey) = slip.stress_direction;
+        let qa = limit.stress;
+        let (ua, va) = (qa * ex / kx, qa * ey / ky);
+        let len = l * (T::cst(1.0) - a);
+        RegionForces {
+            fx: -qa * ex * len,
+            fy: -qa * ey * len,
+            mz: qa * len * (ey * (l * 0.5 * a + ua) - ex * va),
+        }
+    }
+
+    #[inline(always)]
+    fn is_empty(&self) -> T::Mask {
+        self.adhesion.limit.fraction.is_ge(T::cst(1.0))
     }
 }
 
@@ -341,9 +251,9 @@ impl<T: Scalar, P: TireValues<T>> RegionField<T> for FrozenSliding<'_, T, P> {
     const REGION: Region = Region::Sliding;
 
     fn field(&self, _xi: T) -> TreadPoint<T> {
-        let (ex, ey) = self.slip.stress_direction;
-        let qa = self.limit.stress;
-        TreadPoint::elastic((qa * ex, qa * ey), tread_stiffness(self.tire))
+        let (ex, ey) = self.adhesion.slip.stress_direction;
+        let qa = self.adhesion.limit.stress;
+        TreadPoint::elastic((qa * ex, qa * ey), tread_stiffness(self.adhesion.tire))
     }
 }
 
@@ -394,8 +304,14 @@ impl<'a, T: Scalar, P: TireValues<T>, D: PressureShape<T>> SlidingStress<'a, T, 
     }
 }
 
-/// The fully developed sliding region `xi_0 <= xi <= L` as a value: the sliding stress,
-/// elastic tread displacement; integral [`sliding_region`].
+/// The fully developed sliding region `xi_0 <= xi <= L` as a value: the
+/// [`SlidingStress`] `w q = (Fz/L) p(xi/L) (m_x, m_y)` and the elastic tread
+/// displacement it produces, `u = w qx/(w kx)`, `v = w qy/(w ky)`. With `t0 = xi_0 / L`,
+/// `P0`, `P1`, `Q` the [`Pressure`] integrals `int p`, `int t p`, `int p^2`:
+///
+/// - `Fxs = -Fz m_x (1 - P0(t0))`, `Fys = -Fz m_y (1 - P0(t0))`,
+/// - `Mzs = -Fz m_y L [(1 - P0(t0))/2 - (P1(1) - P1(t0))]
+///          + (Fz^2/L) m_x m_y (1/(w kx) - 1/(w ky)) (Q(1) - Q(t0))`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sliding<'a, T = f64, P = TireParams, D = Pressure> {
     /// The sliding stress.
@@ -406,9 +322,30 @@ pub struct Sliding<'a, T = f64, P = TireParams, D = Pressure> {
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
     #[inline(always)]
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        let s = &self.stress;
-        sliding_region_with::<T, MOMENT>(s.tire, s.pressure, s.fz, s.friction, self.start)
+    fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let (start, s) = (self.start, &self.stress);
+        let (pressure, fz) = (s.pressure, s.fz);
+        let l = s.tire.contact_length();
+        let (kx, ky) = tread_stiffness(s.tire);
+        let (mx, my) = s.friction;
+        let one = T::cst(1.0);
+        let load = one - pressure.moment0(start);
+        let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
+        let sq = pressure.square_integral(one) - pressure.square_integral(start);
+        RegionForces {
+            fx: -fz * mx * load,
+            fy: -fz * my * load,
+            mz: if MOMENT {
+                -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq])
+            } else {
+                T::cst(0.0)
+            },
+        }
+    }
+
+    #[inline(always)]
+    fn is_empty(&self) -> T::Mask {
+        self.start.is_ge(T::cst(1.0))
     }
 }
 
@@ -469,8 +406,13 @@ mod tests {
                 let (qx, qy) = (kx * u, ky * v);
                 (qx, qy, -((0.5 * l - xi - u) * qy + v * qx))
             };
-            let ad = adhesion_region(&tire, &slip, lim);
-            let sl = frozen_sliding_region(&tire, &slip, lim);
+            let adhesion = Adhesion {
+                tire: &tire,
+                slip,
+                limit: lim,
+            };
+            let ad = adhesion.integral();
+            let sl = FrozenSliding { adhesion }.integral();
             let scale = 1000.0 * l;
             for (r, lo, hi) in [(ad, 0.0, xa), (sl, xa, l)] {
                 let fx = -integrate(|x| field(x).0, lo, hi, &[], 1e-12);
@@ -491,7 +433,8 @@ mod tests {
         let fz = 1000.0;
         for p in [Pressure::Uniform, Pressure::Parabolic] {
             for &(m, t0) in &[((0.5, 0.7), 0.0), ((0.9, -0.1), 0.3), ((-0.2, 0.6), 0.85)] {
-                let r = sliding_region(&tire, p, fz, m, t0);
+                let stress = SlidingStress::new(&tire, p, fz, m);
+                let r = Sliding { stress, start: t0 }.integral();
                 let q = |xi: f64| {
                     let n = p.line_load(fz, l, xi);
                     let (qx, qy) = (n * m.0, n * m.1);
@@ -542,9 +485,15 @@ mod tests {
         let op = OperatingPoint::new(0.0, 0.0, 1.0, 0.0);
         let slip = Slip::new(&op, &tire);
         let lim = Pressure::Uniform.adhesion_limit(1.0, 1.0, d.contact_length, slip.slip_modulus);
-        assert_eq!(adhesion_region(&tire, &slip, lim).mz, 0.0);
+        let adhesion = Adhesion {
+            tire: &tire,
+            slip,
+            limit: lim,
+        };
+        assert_eq!(adhesion.integral().mz, 0.0);
         // A zero friction component in the sliding region, the same tire.
-        let r = sliding_region(&tire, Pressure::Parabolic, 1e100, (1e100, 0.0), 0.0);
+        let stress = SlidingStress::new(&tire, Pressure::Parabolic, 1e100, (1e100, 0.0));
+        let r = Sliding { stress, start: 0.0 }.integral();
         assert!(r.mz.is_finite(), "{r:?}");
         // Rigid carcass (1/Kx - 1/Ky = 0) with forces whose product overflows.
         assert_eq!(

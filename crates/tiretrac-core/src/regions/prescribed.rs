@@ -3,16 +3,17 @@
 //!
 //! The Sakai model computes its forces from one set of stresses and its aligning moment
 //! with a simplified, continuous set of displacements (report p. 68, Figure 21,
-//! eq. 113-117). The two pieces here integrate eq. (25) for such fields:
+//! eq. 113-117). The two region values here hold such fields and integrate eq. (25) for
+//! them:
 //!
-//! - [`linear_region`]: stress and displacement both growing linearly from the contact
+//! - [`LinearRegion`]: stress and displacement both growing linearly from the contact
 //!   entry, `w q = xi (G_x, G_y)/L^2`, `(u, v) = xi (d_u, d_v)` (an adhesion region with any
 //!   stress gradient and any displacement gradient);
-//! - [`relaxing_sliding_region`]: a sliding stress proportional to the pressure,
+//! - [`RelaxingSliding`]: a sliding stress proportional to the pressure,
 //!   `w q = (Fz/L) p(t) m`, with a displacement decreasing linearly from a given value at
 //!   the start of the region to zero at the contact exit.
 //!
-//! Both return the region's [`RegionForces`]: `Fx = -int w qx`, `Fy = -int w qy`,
+//! Their integrals are the regions' [`RegionForces`]: `Fx = -int w qx`, `Fy = -int w qy`,
 //! `Mz = -int [(L/2 - xi - u) w qy + v w qx] dxi` (the tread part of eq. 25).
 
 use super::{RegionField, RegionForces, RegionValue, SlidingStress, TreadPoint};
@@ -21,45 +22,6 @@ use crate::patch::Region;
 use crate::pressure::{Pressure, PressureShape};
 use crate::scalar::Scalar;
 use crate::slip::Slip;
-
-/// Region `0 <= xi <= a L` with line loads `w q = (xi/L^2) (G_x, G_y)` and displacements
-/// `(u, v) = xi (d_u, d_v)`. The stress gradient is passed scaled by `L^2`, `G = L^2
-/// d(w q)/dxi` \[force\] (e.g. `2 Cs sx/(1-sx)` for the linear adhesion stress `w kx u`),
-/// so that a tiny contact length cannot overflow it:
-///
-/// - `Fx = -G_x a^2 / 2`, `Fy = -G_y a^2 / 2`,
-/// - `Mz = -G_y L (a^2/4 - a^3/3) + (d_u G_y - d_v G_x) L a^3/3`.
-///
-/// The gradients must be finite (an adhesion region exists only short of wheel lock).
-/// [`adhesion_region`](super::adhesion_region) is the special case
-/// `G = 2 (Cs sx, Calpha sy)/(1-sx)`, `d = (sx, sy)/(1-sx)`, written there in a form
-/// that stays finite at lock.
-#[inline(always)]
-#[must_use]
-pub fn linear_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    stress_gradient: (T, T),
-    displacement_gradient: (T, T),
-    end: T,
-) -> RegionForces<T> {
-    T::branch(
-        end.is_le(T::cst(0.0)),
-        RegionForces::zero,
-        #[inline(always)]
-        || {
-            let l = tire.contact_length();
-            let (gx, gy) = stress_gradient;
-            let (du, dv) = displacement_gradient;
-            let a2 = end * end;
-            let a3 = a2 * end;
-            RegionForces {
-                fx: gx * -0.5 * a2,
-                fy: gy * -0.5 * a2,
-                mz: -gy * l * (a2 * 0.25 - a3 / 3.0) + (du * gy - dv * gx) * l * a3 / 3.0,
-            }
-        },
-    )
-}
 
 /// The adhesion region's elastic stress gradient scaled by `L^2`, `G = L^2 d(w q)/dxi =
 /// 2 (Cs sx, Calpha sy)/(1-sx)` \[force\] (eq. 13-16 with `w kx L^2 = 2 Cs`, eq. 40; no
@@ -84,49 +46,18 @@ pub fn tractive_effort_gradient<T: Scalar>(tire: &impl TireValues<T>, slip: &Sli
     (gx, gy + slip.sy * gx)
 }
 
-/// Sliding region `t0 = xi_0/L <= t <= 1` with line loads `w q = (Fz/L) p(t) (m_x, m_y)`
-/// and displacements decreasing linearly from `(u_0, v_0)` at `xi_0` to zero at the exit,
-/// `(u, v) = (u_0, v_0) (1 - t)/(1 - t0)`. With the [`Pressure`] integrals
-/// `P0 = int p`, `P1 = int t p` over `t0..1`:
+/// Sakai's adhesion region `0 <= xi <= a L` as a value (eq. 110, 114): line loads
+/// `w q = (xi/L^2) (G_x, G_y)` and displacements `(u, v) = xi (d_u, d_v)` (an adhesion
+/// region with any stress gradient and any displacement gradient). The stress gradient
+/// is held scaled by `L^2`, `G = L^2 d(w q)/dxi` \[force\] (e.g. [`elastic_gradient`]),
+/// so that a tiny contact length cannot overflow it:
 ///
-/// - `Fx = -Fz m_x P0`, `Fy = -Fz m_y P0`,
-/// - `Mz = -Fz m_y L (P0/2 - P1) + Fz (u_0 m_y - v_0 m_x) (P0 - P1)/(1 - t0)`.
+/// - `Fx = -G_x a^2 / 2`, `Fy = -G_y a^2 / 2`,
+/// - `Mz = -G_y L (a^2/4 - a^3/3) + (d_u G_y - d_v G_x) L a^3/3`.
 ///
-/// `(P0 - P1)/(1 - t0) = int (1-t)/(1-t0) p dt` is the load-weighted mean of the
-/// displacement profile; it stays bounded as `t0 -> 1`.
-#[inline(always)]
-#[must_use]
-pub fn relaxing_sliding_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    pressure: Pressure,
-    fz: T,
-    friction: (T, T),
-    start: T,
-    start_displacement: (T, T),
-) -> RegionForces<T> {
-    T::branch(
-        start.is_ge(T::cst(1.0)),
-        RegionForces::zero,
-        #[inline(always)]
-        || {
-            let l = tire.contact_length();
-            let (mx, my) = friction;
-            let (u0, v0) = start_displacement;
-            let one = T::cst(1.0);
-            let p0 = one - pressure.moment0(start);
-            let p1 = pressure.moment1(one) - pressure.moment1(start);
-            let mean_profile = (p0 - p1) / (one - start);
-            RegionForces {
-                fx: -fz * mx * p0,
-                fy: -fz * my * p0,
-                mz: -fz * my * l * (p0 * 0.5 - p1) + fz * (u0 * my - v0 * mx) * mean_profile,
-            }
-        },
-    )
-}
-
-/// [`linear_region`] as a value (Sakai's adhesion region, eq. 110, 114): line loads
-/// `xi G / L^2`, displacements `xi d`.
+/// The gradients must be finite (an adhesion region exists only short of wheel lock).
+/// [`Adhesion`](super::Adhesion) is the special case `G = 2 (Cs sx, Calpha sy)/(1-sx)`,
+/// `d = (sx, sy)/(1-sx)`, written there in a form that stays finite at lock.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearRegion<'a, T = f64, P = TireParams> {
     /// The tire.
@@ -141,13 +72,23 @@ pub struct LinearRegion<'a, T = f64, P = TireParams> {
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearRegion<'_, T, P> {
     #[inline(always)]
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        linear_region(
-            self.tire,
-            self.stress_gradient,
-            self.displacement_gradient,
-            self.end,
-        )
+    fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let end = self.end;
+        let l = self.tire.contact_length();
+        let (gx, gy) = self.stress_gradient;
+        let (du, dv) = self.displacement_gradient;
+        let a2 = end * end;
+        let a3 = a2 * end;
+        RegionForces {
+            fx: gx * -0.5 * a2,
+            fy: gy * -0.5 * a2,
+            mz: -gy * l * (a2 * 0.25 - a3 / 3.0) + (du * gy - dv * gx) * l * a3 / 3.0,
+        }
+    }
+
+    #[inline(always)]
+    fn is_empty(&self) -> T::Mask {
+        self.end.is_le(T::cst(0.0))
     }
 }
 
@@ -168,8 +109,17 @@ impl<T: Scalar, P: TireValues<T>> RegionField<T> for LinearRegion<'_, T, P> {
     }
 }
 
-/// [`relaxing_sliding_region`] as a value (Sakai's sliding region, Figure 21): the
-/// sliding stress, displacements decreasing linearly to zero at the exit.
+/// Sakai's sliding region `t0 = xi_0/L <= t <= 1` as a value (Figure 21): the sliding
+/// stress `w q = (Fz/L) p(t) (m_x, m_y)` ([`SlidingStress`]) and displacements
+/// decreasing linearly from `(u_0, v_0)` at `xi_0` to zero at the exit,
+/// `(u, v) = (u_0, v_0) (1 - t)/(1 - t0)`. With the [`Pressure`] integrals
+/// `P0 = int p`, `P1 = int t p` over `t0..1`:
+///
+/// - `Fx = -Fz m_x P0`, `Fy = -Fz m_y P0`,
+/// - `Mz = -Fz m_y L (P0/2 - P1) + Fz (u_0 m_y - v_0 m_x) (P0 - P1)/(1 - t0)`.
+///
+/// `(P0 - P1)/(1 - t0) = int (1-t)/(1-t0) p dt` is the load-weighted mean of the
+/// displacement profile; it stays bounded as `t0 -> 1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RelaxingSliding<'a, T = f64, P = TireParams, D = Pressure> {
     /// The sliding stress.
@@ -182,16 +132,30 @@ pub struct RelaxingSliding<'a, T = f64, P = TireParams, D = Pressure> {
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
     #[inline(always)]
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        let (s, start) = (&self.stress, self.start);
-        relaxing_sliding_region(
-            s.tire,
-            s.pressure,
-            s.fz,
-            s.friction,
-            start,
-            self.start_displacement,
-        )
+    fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let start = self.start;
+        let SlidingStress {
+            tire,
+            friction: (mx, my),
+            pressure,
+            fz,
+        } = self.stress;
+        let l = tire.contact_length();
+        let (u0, v0) = self.start_displacement;
+        let one = T::cst(1.0);
+        let p0 = one - pressure.moment0(start);
+        let p1 = pressure.moment1(one) - pressure.moment1(start);
+        let mean_profile = (p0 - p1) / (one - start);
+        RegionForces {
+            fx: -fz * mx * p0,
+            fy: -fz * my * p0,
+            mz: -fz * my * l * (p0 * 0.5 - p1) + fz * (u0 * my - v0 * mx) * mean_profile,
+        }
+    }
+
+    #[inline(always)]
+    fn is_empty(&self) -> T::Mask {
+        self.start.is_ge(T::cst(1.0))
     }
 }
 
@@ -237,7 +201,13 @@ mod tests {
             ((10.0, -400.0), (-0.2, 0.3), l),
         ] {
             // G = L^2 g, end as a fraction of L.
-            let r = linear_region(&tire, (g.0 * l * l, g.1 * l * l), d, end / l);
+            let r = LinearRegion {
+                tire: &tire,
+                stress_gradient: (g.0 * l * l, g.1 * l * l),
+                displacement_gradient: d,
+                end: end / l,
+            }
+            .integral();
             let scale = g.0.abs().max(g.1.abs()) * l * l;
             let tol = 1e-14 * scale;
             let field = |xi: f64| ((xi * g.0, xi * g.1), (xi * d.0, xi * d.1));
@@ -257,10 +227,13 @@ mod tests {
             assert!((r.fy - fy).abs() <= REL * scale, "{} vs {fy}", r.fy);
             assert!((r.mz - mz).abs() <= REL * scale * l, "{} vs {mz}", r.mz);
         }
-        assert_eq!(
-            linear_region(&tire, (1.0, 1.0), (1.0, 1.0), 0.0),
-            RegionForces::default()
-        );
+        let empty = LinearRegion {
+            tire: &tire,
+            stress_gradient: (1.0, 1.0),
+            displacement_gradient: (1.0, 1.0),
+            end: 0.0,
+        };
+        assert_eq!(empty.integral(), RegionForces::default());
     }
 
     #[test]
@@ -275,7 +248,12 @@ mod tests {
                 ((-0.2, 0.6), 0.85, (-0.05, 0.1)),
                 ((0.3, 0.3), 0.999_999, (0.0, 0.4)),
             ] {
-                let r = relaxing_sliding_region(&tire, p, fz, m, t0, d0);
+                let r = RelaxingSliding {
+                    stress: SlidingStress::new(&tire, p, fz, m),
+                    start: t0,
+                    start_displacement: d0,
+                }
+                .integral();
                 let x0 = t0 * l;
                 let field = |xi: f64| {
                     let n = p.line_load(fz, l, xi);
@@ -304,9 +282,11 @@ mod tests {
                 );
             }
         }
-        assert_eq!(
-            relaxing_sliding_region(&tire, Pressure::Parabolic, fz, (1.0, 1.0), 1.0, (1.0, 1.0)),
-            RegionForces::default()
-        );
+        let empty = RelaxingSliding {
+            stress: SlidingStress::new(&tire, Pressure::Parabolic, fz, (1.0, 1.0)),
+            start: 1.0,
+            start_displacement: (1.0, 1.0),
+        };
+        assert_eq!(empty.integral(), RegionForces::default());
     }
 }

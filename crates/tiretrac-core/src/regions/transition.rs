@@ -167,9 +167,9 @@ pub fn transition_limit<T: Scalar>(
     )
 }
 
-/// Transition region `start <= t <= end` with displacements (and so stresses) varying
-/// linearly from the line load `q_start` at `start` to `q_end` at `end`
-/// (HSRI-NBS-II, eq. 61-62, Figure 12).
+/// HSRI-NBS-II's transition region `start <= t <= end` as a value: displacements (and
+/// so stresses) varying linearly from the line load `q_start` at `start` to `q_end` at
+/// `end` (eq. 61-62, Figure 12), elastic displacements.
 ///
 /// With `h = end - start`, arms `f_1 = 1/2 - start`, `f_2 = 1/2 - end` and
 /// `<f, g> = h (2 f_1 g_1 + f_1 g_2 + f_2 g_1 + 2 f_2 g_2)/6` (the exact integral of a
@@ -179,74 +179,6 @@ pub fn transition_limit<T: Scalar>(
 /// - `Mzt = -L^2 <f, qy> + L (1/(w kx) - 1/(w ky)) <qx, qy>`.
 ///
 /// Zero when `end <= start`.
-#[inline(always)]
-#[must_use]
-pub fn linear_transition_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    start: T,
-    end: T,
-    q_start: (T, T),
-    q_end: (T, T),
-) -> RegionForces<T> {
-    linear_transition_region_with::<T, true>(tire, start, end, q_start, q_end)
-}
-
-/// [`linear_transition_region`]; without `MOMENT` the forces only (moment not
-/// computed, zero).
-#[inline(always)]
-pub(crate) fn linear_transition_region_with<T: Scalar, const MOMENT: bool>(
-    tire: &impl TireValues<T>,
-    start: T,
-    end: T,
-    q_start: (T, T),
-    q_end: (T, T),
-) -> RegionForces<T> {
-    T::branch(
-        end.is_le(start),
-        RegionForces::zero,
-        #[inline(always)]
-        || {
-            let h = end - start;
-            let l = tire.contact_length();
-            let (x1, y1) = q_start;
-            let (x2, y2) = q_end;
-            RegionForces {
-                fx: l * -0.5 * h * (x1 + x2),
-                fy: l * -0.5 * h * (y1 + y2),
-                mz: if MOMENT {
-                    let (kx, ky) = tread_stiffness(tire);
-                    let half = T::cst(0.5);
-                    let arm = linear_product(h, (half - start, half - end), (y1, y2));
-                    // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_product`).
-                    let one = T::cst(1.0);
-                    let c = one / kx - one / ky;
-                    // The weights h 2/6, h 1/6, h 1/6, h 2/6 of `<qx, qy>`.
-                    let (w2, w1) = (h * 2.0 / 6.0, h / 6.0);
-                    let compliance = T::product(&[l, c, x1, y1, w2])
-                        + T::product(&[l, c, x1, y2, w1])
-                        + T::product(&[l, c, x2, y1, w1])
-                        + T::product(&[l, c, x2, y2, w2]);
-                    -l * l * arm + compliance
-                } else {
-                    T::cst(0.0)
-                },
-            }
-        },
-    )
-}
-
-/// `<f, g> = h (2 f_1 g_1 + f_1 g_2 + f_2 g_1 + 2 f_2 g_2)/6`: the integral over a
-/// region of length `h` of the product of two functions linear from `f_1`, `g_1` to
-/// `f_2`, `g_2`.
-#[inline(always)]
-fn linear_product<T: Scalar>(h: T, f: (T, T), g: (T, T)) -> T {
-    let ((f1, f2), (g1, g2)) = (f, g);
-    h * (f1 * 2.0 * g1 + f1 * g2 + f2 * g1 + f2 * 2.0 * g2) / 6.0
-}
-
-/// HSRI-NBS-II's transition region as a value: line loads (and the elastic
-/// displacements) linear from `q_start` at `start` to `q_end` at `end` (eq. 61-62);
-/// integral [`linear_transition_region`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearTransition<'a, T = f64, P = TireParams> {
     /// The tire.
@@ -263,14 +195,38 @@ pub struct LinearTransition<'a, T = f64, P = TireParams> {
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> {
     #[inline(always)]
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        linear_transition_region_with::<T, MOMENT>(
-            self.tire,
-            self.start,
-            self.end,
-            self.q_start,
-            self.q_end,
-        )
+    fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let (start, end) = (self.start, self.end);
+        let h = end - start;
+        let l = self.tire.contact_length();
+        let (x1, y1) = self.q_start;
+        let (x2, y2) = self.q_end;
+        RegionForces {
+            fx: l * -0.5 * h * (x1 + x2),
+            fy: l * -0.5 * h * (y1 + y2),
+            mz: if MOMENT {
+                let (kx, ky) = tread_stiffness(self.tire);
+                let half = T::cst(0.5);
+                let arm = linear_product(h, (half - start, half - end), (y1, y2));
+                // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_product`).
+                let one = T::cst(1.0);
+                let c = one / kx - one / ky;
+                // The weights h 2/6, h 1/6, h 1/6, h 2/6 of `<qx, qy>`.
+                let (w2, w1) = (h * 2.0 / 6.0, h / 6.0);
+                let compliance = T::product(&[l, c, x1, y1, w2])
+                    + T::product(&[l, c, x1, y2, w1])
+                    + T::product(&[l, c, x2, y1, w1])
+                    + T::product(&[l, c, x2, y2, w2]);
+                -l * l * arm + compliance
+            } else {
+                T::cst(0.0)
+            },
+        }
+    }
+
+    #[inline(always)]
+    fn is_empty(&self) -> T::Mask {
+        self.end.is_le(self.start)
     }
 }
 
@@ -288,13 +244,41 @@ impl<T: Scalar, P: TireValues<T>> RegionField<T> for LinearTransition<'_, T, P> 
     }
 }
 
-/// HSRI-NBS-III's reconstructed transition region as a value: `q(t) = q_s(t) + d w(t)`
-/// with `q_s` the sliding stress, `d = q_start - q_s(start)` and `w` the pressure's
-/// [`transition_weight`](PressureShape::transition_weight), elastic displacements. For
-/// [`Pressure`] `w` is the [`exit_anchored_weight`] (integral:
-/// [`parabolic_transition_region`]); for the engine's distributions it is
+/// `<f, g> = h (2 f_1 g_1 + f_1 g_2 + f_2 g_1 + 2 f_2 g_2)/6`: the integral over a
+/// region of length `h` of the product of two functions linear from `f_1`, `g_1` to
+/// `f_2`, `g_2`.
+#[inline(always)]
+fn linear_product<T: Scalar>(h: T, f: (T, T), g: (T, T)) -> T {
+    let ((f1, f2), (g1, g2)) = (f, g);
+    h * (f1 * 2.0 * g1 + f1 * g2 + f2 * g1 + f2 * 2.0 * g2) / 6.0
+}
+
+/// HSRI-NBS-III's reconstructed transition region `start <= t <= end` as a value
+/// (eq. 120-123 are lost; see `docs/derivations/05-hsri-nbs-3.md`): the parabola through
+/// the adhesion-limit displacement at `xi_a`, the fully-sliding displacement at `xi_s`
+/// and zero at the contact exit, where the pressure vanishes; elastic displacements.
+///
+/// With the sliding stress `q_s(t) = (Fz/L) p(t) m` (the [`SlidingStress`], as in
+/// [`Sliding`]) and the mismatch `d = q_start - q_s(start)` at the adhesion limit, the
+/// stress is `q(t) = q_s(t) + d w(t)` with `w` the pressure's
+/// [`transition_weight`](PressureShape::transition_weight), equal to `q_start` at `start`
+/// and to `q_s(end)` at `end`. For [`Pressure`] `w` is the [`exit_anchored_weight`]
+/// (parabolic in `xi` for parabolic pressure); for the engine's distributions it is
 /// `(start/t) (end - t)/(end - start) p(t)/p(start)`, the friction vector interpolated
 /// between the adhesion-limit and the sliding one, equal to it for parabolic pressure.
+///
+/// The closed form ([`Pressure`]), with `P0, P1, Q` the pressure integrals over
+/// `start..end` and `W0 = int w`, `W1 = int t w`, `W2 = int w^2`, `PW = int p w`:
+///
+/// - `Fxt = -(Fz m_x P0 + L d_x W0)`, `Fyt = -(Fz m_y P0 + L d_y W0)`,
+/// - `Mzt = -L^2 [(Fz/L) m_y (P0/2 - P1) + d_y (W0/2 - W1)]
+///   + L (1/(w kx) - 1/(w ky)) [(Fz/L)^2 m_x m_y Q + (Fz/L)(m_x d_y + m_y d_x) PW + d_x d_y W2]`,
+///
+/// `W0 = h (3b - h)/(6b)` (`h = end - start`, `b = 1 - start`; the factor
+/// `3 - 2 xi_a/L - xi_s/L` of the report's Appendix II), `W1 = start W0 + h^2 (2b - h)/(12 b)`,
+/// `W2 = h (10 b^2 - 5 b h + h^2)/(30 b^2)`, parabolic
+/// `PW = h [5 start (6b^2 - 4bh + h^2) + h (10 b^2 - 10 b h + 3 h^2)]/(10 b)` (uniform:
+/// `PW = W0`). Zero when `end <= start`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ParabolicTransition<'a, T = f64, P = TireParams, D = Pressure> {
     /// The sliding stress `q_s`.
@@ -309,11 +293,45 @@ pub struct ParabolicTransition<'a, T = f64, P = TireParams, D = Pressure> {
 
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, P> {
     #[inline(always)]
-    fn integral_with<const MOMENT: bool>(&self) -> RegionForces<T> {
-        let (s, q_start) = (&self.stress, self.q_start);
-        parabolic_transition_region_with::<T, MOMENT>(
-            s.tire, s.pressure, s.fz, s.friction, q_start, self.start, self.end,
-        )
+    fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
+        let (start, end) = (self.start, self.end);
+        let SlidingStress {
+            tire,
+            friction: (mx, my),
+            pressure,
+            fz,
+        } = self.stress;
+        let l = tire.contact_length();
+        let load = fz / l;
+        let n_start = load * pressure.shape(start);
+        let (dx, dy) = (self.q_start.0 - n_start * mx, self.q_start.1 - n_start * my);
+        let (w0, w1, w2, pw) = exit_anchored_integrals(pressure, start, end);
+        let p0 = pressure.moment0(end) - pressure.moment0(start);
+        RegionForces {
+            fx: -(fz * mx * p0 + l * dx * w0),
+            fy: -(fz * my * p0 + l * dy * w0),
+            mz: if MOMENT {
+                let (kx, ky) = tread_stiffness(tire);
+                let p1 = pressure.moment1(end) - pressure.moment1(start);
+                let sq = pressure.square_integral(end) - pressure.square_integral(start);
+                let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
+                // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_product`).
+                let one = T::cst(1.0);
+                let c = one / kx - one / ky;
+                let compliance = T::product(&[l, c, load, load, mx, my, sq])
+                    + T::product(&[l, c, load, mx, dy, pw])
+                    + T::product(&[l, c, load, my, dx, pw])
+                    + T::product(&[l, c, dx, dy, w2]);
+                -l * l * arm + compliance
+            } else {
+                T::cst(0.0)
+            },
+        }
+    }
+
+    #[inline(always)]
+    fn is_empty(&self) -> T::Mask {
+        self.end.is_le(self.start)
     }
 }
 
@@ -369,90 +387,6 @@ fn exit_anchored_integrals<T: Scalar>(pressure: Pressure, start: T, end: T) -> (
         }
     };
     (w0, w1, w2, pw)
-}
-
-/// Transition region `start <= t <= end` with the reconstructed HSRI-NBS-III
-/// displacement (eq. 120-123 are lost; see `docs/derivations/05-hsri-nbs-3.md`): the
-/// parabola through the adhesion-limit displacement at `xi_a`, the fully-sliding
-/// displacement at `xi_s` and zero at the contact exit, where the pressure vanishes.
-///
-/// With the sliding stress `q_s(t) = (Fz/L) p(t) m` (the [`SlidingStress`], as in
-/// [`sliding_region`](crate::regions::sliding_region)) and the mismatch
-/// `d = q_start - q_s(start)` at the adhesion limit, the stress is
-/// `q(t) = q_s(t) + d w(t)` with `w` the [`exit_anchored_weight`]: parabolic in `xi`
-/// for parabolic pressure, equal to `q_start` at `start` and to `q_s(end)` at `end`.
-/// With `P0, P1, Q` the [`Pressure`] integrals over `start..end` and
-/// `W0 = int w`, `W1 = int t w`, `W2 = int w^2`, `PW = int p w`:
-///
-/// - `Fxt = -(Fz m_x P0 + L d_x W0)`, `Fyt = -(Fz m_y P0 + L d_y W0)`,
-/// - `Mzt = -L^2 [(Fz/L) m_y (P0/2 - P1) + d_y (W0/2 - W1)]
-///   + L (1/(w kx) - 1/(w ky)) [(Fz/L)^2 m_x m_y Q + (Fz/L)(m_x d_y + m_y d_x) PW + d_x d_y W2]`,
-///
-/// `W0 = h (3b - h)/(6b)` (`h = end - start`, `b = 1 - start`; the factor
-/// `3 - 2 xi_a/L - xi_s/L` of the report's Appendix II), `W1 = start W0 + h^2 (2b - h)/(12 b)`,
-/// `W2 = h (10 b^2 - 5 b h + h^2)/(30 b^2)`, parabolic
-/// `PW = h [5 start (6b^2 - 4bh + h^2) + h (10 b^2 - 10 b h + 3 h^2)]/(10 b)` (uniform:
-/// `PW = W0`). Zero when `end <= start`.
-#[inline(always)]
-#[must_use]
-pub fn parabolic_transition_region<T: Scalar>(
-    tire: &impl TireValues<T>,
-    pressure: Pressure,
-    fz: T,
-    friction: (T, T),
-    q_start: (T, T),
-    start: T,
-    end: T,
-) -> RegionForces<T> {
-    parabolic_transition_region_with::<T, true>(tire, pressure, fz, friction, q_start, start, end)
-}
-
-/// [`parabolic_transition_region`]; without `MOMENT` the forces only (moment not
-/// computed, zero).
-#[inline(always)]
-pub(crate) fn parabolic_transition_region_with<T: Scalar, const MOMENT: bool>(
-    tire: &impl TireValues<T>,
-    pressure: Pressure,
-    fz: T,
-    friction: (T, T),
-    q_start: (T, T),
-    start: T,
-    end: T,
-) -> RegionForces<T> {
-    T::branch(
-        end.is_le(start),
-        RegionForces::zero,
-        #[inline(always)]
-        || {
-            let l = tire.contact_length();
-            let (mx, my) = friction;
-            let load = fz / l;
-            let n_start = load * pressure.shape(start);
-            let (dx, dy) = (q_start.0 - n_start * mx, q_start.1 - n_start * my);
-            let (w0, w1, w2, pw) = exit_anchored_integrals(pressure, start, end);
-            let p0 = pressure.moment0(end) - pressure.moment0(start);
-            RegionForces {
-                fx: -(fz * mx * p0 + l * dx * w0),
-                fy: -(fz * my * p0 + l * dy * w0),
-                mz: if MOMENT {
-                    let (kx, ky) = tread_stiffness(tire);
-                    let p1 = pressure.moment1(end) - pressure.moment1(start);
-                    let sq = pressure.square_integral(end) - pressure.square_integral(start);
-                    let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
-                    // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_product`).
-                    let one = T::cst(1.0);
-                    let c = one / kx - one / ky;
-                    let compliance = T::product(&[l, c, load, load, mx, my, sq])
-                        + T::product(&[l, c, load, mx, dy, pw])
-                        + T::product(&[l, c, load, my, dx, pw])
-                        + T::product(&[l, c, dx, dy, w2]);
-                    -l * l * arm + compliance
-                } else {
-                    T::cst(0.0)
-                },
-            }
-        },
-    )
 }
 
 /// The three contact regions of HSRI-NBS-II/III at one operating point: limits and
@@ -561,7 +495,14 @@ mod tests {
                 ((90.0, 60.0), (120.0, 20.0)),
                 ((-50.0, 10.0), (30.0, -80.0)),
             ] {
-                let r = linear_transition_region(&tire, t1, t2, q1, q2);
+                let r = LinearTransition {
+                    tire: &tire,
+                    start: t1,
+                    end: t2,
+                    q_start: q1,
+                    q_end: q2,
+                }
+                .integral();
                 let q = |t: f64| {
                     let tau = (t - t1) / (t2 - t1);
                     (q1.0 + (q2.0 - q1.0) * tau, q1.1 + (q2.1 - q1.1) * tau)
@@ -570,10 +511,14 @@ mod tests {
                 assert_close(r, n, fz, l, &format!("linear {t1} {t2}"));
             }
         }
-        assert_eq!(
-            linear_transition_region(&tire, 0.5, 0.5, (1.0, 1.0), (2.0, 2.0)),
-            RegionForces::default()
-        );
+        let empty = LinearTransition {
+            tire: &tire,
+            start: 0.5,
+            end: 0.5,
+            q_start: (1.0, 1.0),
+            q_end: (2.0, 2.0),
+        };
+        assert_eq!(empty.integral(), RegionForces::default());
     }
 
     #[test]
@@ -582,7 +527,13 @@ mod tests {
         for p in [Pressure::Uniform, Pressure::Parabolic] {
             for (t1, t2) in SPANS {
                 for (m, q1) in [((0.5, 0.8), (70.0, 90.0)), ((-0.9, 0.1), (-40.0, -5.0))] {
-                    let r = parabolic_transition_region(&tire, p, fz, m, q1, t1, t2);
+                    let r = ParabolicTransition {
+                        stress: SlidingStress::new(&tire, p, fz, m),
+                        q_start: q1,
+                        start: t1,
+                        end: t2,
+                    }
+                    .integral();
                     let q = |t: f64| {
                         let n = fz / l * p.shape(t);
                         let n1 = fz / l * p.shape(t1);
