@@ -21,7 +21,7 @@
 //! - `Fxs = -mu Fz cos theta (1 - xi_s/L)`, `Fys = -mu Fz sin theta (1 - xi_s/L)`.
 //!
 //! Moment: the region terms of [`Adhesion`](crate::regions::Adhesion),
-//! [`LinearTransition`](crate::regions::LinearTransition),
+//! [`LinearTransition`],
 //! [`Sliding`](crate::regions::Sliding) plus [`carcass_moment`](crate::regions::carcass_moment).
 //! Derivation: `docs/derivations/02-hsri-nbs-2.md`.
 

@@ -12,7 +12,7 @@
 //!
 //! The reconstructed transition stress is `q_t = q_s(xi) + (q_a e - q_s(xi_a)) w(xi)`,
 //! `w = (xi_s - xi)(L - xi)/((xi_s - xi_a)(L - xi_a))`, with `q_s = mu qz (cos, sin)`
-//! ([`ParabolicTransition`](crate::regions::ParabolicTransition)). It is the only candidate considered that meets
+//! ([`ParabolicTransition`]). It is the only candidate considered that meets
 //! all the report still says: stress parabolic like the pressure; with `xi_a = 0 < xi_s`
 //! the forces are the full-sliding ones (eq. 124); free-rolling `Fy` equals Goodyear's
 //! for `As = 0` (Figure 32); `Fyt` carries the factor `(3 - 2 xi_a/L - xi_s/L)/(1 - xi_a/L)`
