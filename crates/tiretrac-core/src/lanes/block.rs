@@ -381,14 +381,11 @@ mod tests {
         };
         let mut checked = 0;
         for moment in [true, false] {
+            let run = |b: &mut Bufs, policy| {
+                evaluate_slices_lanes::<_, N>(model, &inputs, &mut b.outputs(moment), policy)
+            };
             let mut b = Bufs::new(n);
-            let summary = evaluate_slices_lanes::<_, N>(
-                model,
-                &inputs,
-                &mut b.outputs(moment),
-                OnInvalid::Fill,
-            )
-            .unwrap();
+            let summary = run(&mut b, OnInvalid::Fill).unwrap();
             let mut expected = BatchSummary::default();
             for (i, op) in pts.iter().enumerate() {
                 let what = || format!("{} N={N} moment={moment} {op:?}", model.name());
@@ -429,13 +426,7 @@ mod tests {
             }
             assert_eq!(summary, expected, "{}", model.name());
             // Stop: the first invalid point, as the scalar slice API reports it.
-            let mut b = Bufs::new(n);
-            let stop = evaluate_slices_lanes::<_, N>(
-                model,
-                &inputs,
-                &mut b.outputs(moment),
-                OnInvalid::Stop,
-            );
+            let stop = run(&mut Bufs::new(n), OnInvalid::Stop);
             match expected.first_invalid {
                 Some(InvalidPoint { index, error }) => {
                     assert_eq!(stop, Err(BatchError::Point { index, error }));
