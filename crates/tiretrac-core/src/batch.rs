@@ -46,7 +46,7 @@
 //! the scalar block kernel here (the slip angles' trigonometry for the whole block,
 //! then each point's kernel) and the data-parallel kernels of the `simd` module
 //! (feature `simd`, on by default), compiled for several instruction sets of which
-//! the CPU's widest runs ([`Isa`]). A model implements none of this: the slice API is
+//! the CPU's fastest measured one runs ([`Isa::detected`]). A model implements none of this: the slice API is
 //! provided for every [`TractionModel`].
 
 use core::any::Any;
@@ -726,8 +726,8 @@ pub(crate) fn evaluate_slices_scalar<M: TractionModel + ?Sized>(
 
 /// Which batch kernel evaluates a slice call, and for which instruction set.
 ///
-/// [`EvaluateSlices::evaluate_slices`] runs [`Isa::detected`], the widest one this CPU
-/// runs; [`EvaluateSlices::evaluate_slices_with`] runs a chosen one (tests and
+/// [`EvaluateSlices::evaluate_slices`] runs [`Isa::detected`] (AVX2 where the CPU has
+/// it, else the widest one it runs); [`EvaluateSlices::evaluate_slices_with`] runs a chosen one (tests and
 /// benchmarks run every one [`Isa::available`] lists). Every kernel gives the same
 /// values, bit for bit, as [`TractionModel::evaluate`], and the same errors.
 ///
@@ -792,13 +792,18 @@ impl Isa {
         }
     }
 
-    /// The widest available kernel: what [`EvaluateSlices::evaluate_slices`] runs.
+    /// The kernel [`EvaluateSlices::evaluate_slices`] runs: [`Avx2`](Isa::Avx2) where
+    /// the CPU has it, else the widest available one. [`Avx512`](Isa::Avx512) runs only
+    /// when asked for by name ([`EvaluateSlices::evaluate_slices_with`]): on the
+    /// AVX-512 Xeon it was measured on it is no faster than AVX2 for any model
+    /// (criterion, 1000 mixed points, six paired runs, median of avx512 / avx2 time:
+    /// HSRI-NBS-I 1.11, HSRI-NBS-II 1.12, Goodyear 1.01, Sakai 1.03, HSRI-NBS-III 1.04).
     #[must_use]
     pub fn detected() -> Isa {
         Isa::ALL
             .into_iter()
             .rev()
-            .find(|i| i.is_available())
+            .find(|&i| i != Isa::Avx512 && i.is_available())
             .unwrap_or(Isa::Scalar)
     }
 
@@ -830,8 +835,8 @@ impl core::fmt::Display for Isa {
 pub trait EvaluateSlices {
     /// Evaluate a batch of structure-of-arrays inputs into caller-provided output
     /// slices; every point is evaluated as by [`TractionModel::evaluate`]
-    /// (bit-identical results), with the widest kernel this CPU runs
-    /// ([`Isa::detected`]).
+    /// (bit-identical results), with the kernel [`Isa::detected`] chooses for this CPU
+    /// (AVX2 where it has it, else the widest it runs).
     ///
     /// # Errors
     /// [`BatchError::LengthMismatch`] when a slice's length differs from `out.fx`'s
@@ -1214,7 +1219,8 @@ mod tests {
     fn kernel_choice() {
         assert!(Isa::Scalar.is_available());
         assert!(Isa::detected().is_available());
-        assert_eq!(Isa::available().last(), Some(Isa::detected()));
+        let widest_but_avx512 = Isa::available().filter(|&i| i != Isa::Avx512).last();
+        assert_eq!(widest_but_avx512, Some(Isa::detected()));
         for isa in Isa::ALL {
             assert_eq!(Isa::from_name(isa.name()), Some(isa));
             assert!(isa.or_narrower() <= isa && isa.or_narrower().is_available());

@@ -27,7 +27,7 @@ fn available_names() -> Vec<&'static str> {
     Isa::available().map(Isa::name).collect()
 }
 
-/// The `kernel=` keyword: `None` for the widest kernel this CPU runs
+/// The `kernel=` keyword: `None` for the default kernel of this CPU
 /// ([`Isa::detected`]), or the name of an available kernel ([`Isa::name`]).
 ///
 /// # Errors
@@ -235,8 +235,8 @@ impl<'a> ColumnData<'a> {
 
 /// One chunk through the core's slice API with the kernel `isa`:
 /// [`EvaluateSlices::evaluate_slices_with`](tiretrac_core::EvaluateSlices::evaluate_slices_with)
-/// (by default [`Isa::detected`], the widest data-parallel kernel the CPU has: AVX-512,
-/// AVX2/FMA or SSE2; every kernel's results are bit-identical to `evaluate()`).
+/// (by default [`Isa::detected`]: AVX2/FMA where the CPU has it, else the widest it
+/// has; every kernel's results are bit-identical to `evaluate()`).
 #[inline]
 fn slices(
     model: &Kernel,

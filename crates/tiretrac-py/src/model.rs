@@ -515,7 +515,7 @@ impl PyModel {
     ///
     /// ``kernel``: the batch kernel of an array evaluation, by name: one of
     /// :data:`KERNELS` (``"scalar"``, ``"simd"``, ``"avx2"``, ``"avx512"``, those this
-    /// CPU runs); ``None`` (default): :data:`DEFAULT_KERNEL`, the widest one. Every
+    /// CPU runs); ``None`` (default): :data:`DEFAULT_KERNEL`. Every
     /// kernel gives bit-identical results and the same errors; the choice is for
     /// benchmarks and checks. An unknown or unavailable name raises
     /// :class:`KernelError` (a ``ValueError``), a non-string ``TypeError``. Checked

@@ -36,7 +36,7 @@ def test_kernels_are_the_cores():
     assert set(tt.KERNELS) <= {"scalar", "simd", "avx2", "avx512"}
     order = ["scalar", "simd", "avx2", "avx512"]
     assert list(tt.KERNELS) == [k for k in order if k in tt.KERNELS]
-    assert tt.DEFAULT_KERNEL == tt.KERNELS[-1]
+    assert tt.DEFAULT_KERNEL == [k for k in tt.KERNELS if k != "avx512"][-1]
     assert issubclass(tt.KernelError, ValueError)
 
 

@@ -29,8 +29,9 @@ MAX_MAGNITUDE: float
 #: (a subset of ``("scalar", "simd", "avx2", "avx512")``; ``kernel=`` of
 #: :meth:`Model.evaluate`). Every kernel gives bit-identical results.
 KERNELS: tuple[str, ...]
-#: The kernel an array evaluation runs without ``kernel=``: the widest of ``KERNELS``,
-#: detected at run time (e.g. ``"avx512"``).
+#: The kernel an array evaluation runs without ``kernel=``, detected at run time:
+#: ``"avx2"`` where the CPU has it (``"avx512"``, measured no faster, only by name),
+#: else the widest of ``KERNELS``.
 DEFAULT_KERNEL: str
 
 _Real: TypeAlias = float | int | np.floating[Any] | np.integer[Any]
@@ -475,7 +476,7 @@ class Model:
 
         ``kernel``: the batch kernel of an array evaluation, one of :data:`KERNELS`
         (``"scalar"``, ``"simd"``, ``"avx2"``, ``"avx512"``, those this CPU runs);
-        ``None`` (default): :data:`DEFAULT_KERNEL`, the widest. Every kernel gives
+        ``None`` (default): :data:`DEFAULT_KERNEL`. Every kernel gives
         bit-identical results and the same errors. An unknown or unavailable name raises
         :class:`KernelError` (a ``ValueError``), a non-string ``TypeError``. Checked but
         ignored for one point.
