@@ -124,7 +124,18 @@ pub trait Scalar:
 
     /// The product of `factors`; for `f64` the overflow-safe
     /// [`regions::safe_product`](crate::regions::safe_product).
-    fn product(factors: &[Self]) -> Self;
+    fn product<const K: usize>(factors: [Self; K]) -> Self;
+
+    /// The sum of the [`product`](Scalar::product)s of `rows`, in row order (0 without
+    /// rows); for `f64` [`regions::safe_sum_of_products`](crate::regions::safe_sum_of_products):
+    /// the same bits with one overflow test for all rows.
+    #[inline(always)]
+    fn sum_of_products<const K: usize, const N: usize>(rows: [[Self; K]; N]) -> Self {
+        rows.iter()
+            .map(|r| Self::product(*r))
+            .reduce(|s, p| s + p)
+            .unwrap_or(Self::cst(0.0))
+    }
 }
 
 /// A comparison's outcome in a kernel's number type ([`Scalar::Mask`]).
@@ -274,8 +285,12 @@ impl Scalar for f64 {
         crate::slip::unit(x, y)
     }
     #[inline(always)]
-    fn product(factors: &[Self]) -> Self {
+    fn product<const K: usize>(factors: [Self; K]) -> Self {
         crate::regions::safe_product(factors)
+    }
+    #[inline(always)]
+    fn sum_of_products<const K: usize, const N: usize>(rows: [[Self; K]; N]) -> Self {
+        crate::regions::safe_sum_of_products(rows)
     }
 }
 
@@ -379,7 +394,7 @@ mod dual {
             ((Self::cst(ex), Self::cst(ey)), h)
         }
         #[inline(always)]
-        fn product(factors: &[Self]) -> Self {
+        fn product<const K: usize>(factors: [Self; K]) -> Self {
             factors.iter().fold(Self::cst(1.0), |p, &f| p * f)
         }
     }

@@ -252,7 +252,7 @@ impl<const N: usize> Scalar for Lanes<N> {
         unit_lanes(x, y)
     }
     #[inline(always)]
-    fn product(factors: &[Self]) -> Self {
+    fn product<const K: usize>(factors: [Self; K]) -> Self {
         // `regions::safe_product` lane by lane: the plain product where it is finite and
         // non-zero, exactly zero where a factor is zero, rescaled (cold) elsewhere.
         let naive = factors.iter().fold(Self::splat(1.0), |p, &f| p * f);
@@ -267,7 +267,7 @@ impl<const N: usize> Scalar for Lanes<N> {
         if (plain | zero).all() {
             return Self::select(plain, naive, Self::splat(0.0));
         }
-        product_lanes(factors)
+        product_lanes(&factors)
     }
 }
 

@@ -84,14 +84,14 @@ pub fn tread_stiffness<T: Scalar>(tire: &impl TireValues<T>) -> (T, T) {
 /// to right that is `inf x 0 = NaN` or `inf - inf = NaN`, although the moment itself is
 /// finite (found by the property tests, e.g. HSRI-NBS-II at zero slip with
 /// `L = 8.4e82`, `Calpha = 6e-100`). Ordinary inputs keep the plain product's rounding.
-#[inline]
+///
+/// The factors come by value, so that they stay in registers: only the rescaled path,
+/// out of line, receives them in memory.
+#[inline(always)]
 #[must_use]
-pub fn safe_product(factors: &[f64]) -> f64 {
+pub fn safe_product<const K: usize>(factors: [f64; K]) -> f64 {
     let naive = factors.iter().fold(1.0, |p, &f| p * f);
-    // Finite and non-zero, tested as `naive * 0 == 0` (NaN for inf and NaN) and
-    // `naive != 0`: two floating-point comparisons, where `is_finite` compiles to
-    // integer tests of the bits.
-    if (naive * 0.0 == 0.0) & (naive != 0.0) {
+    if finite_nonzero(naive) {
         return naive;
     }
     // A zero factor (common: no lateral slip) gives exactly zero; only a product whose
@@ -100,7 +100,39 @@ pub fn safe_product(factors: &[f64]) -> f64 {
     if factors.contains(&0.0) {
         return 0.0;
     }
-    scaled_product(factors.iter().copied())
+    scaled_product(factors.into_iter())
+}
+
+/// Whether `x` is finite and non-zero, as two floating-point comparisons (`is_finite`
+/// compiles to integer tests of the bits).
+#[inline(always)]
+fn finite_nonzero(x: f64) -> bool {
+    (x * 0.0 == 0.0) & (x != 0.0)
+}
+
+/// The sum of the [`safe_product`]s of `rows`, `sum_i prod_j rows[i][j]` (each product
+/// left to right, the sum in row order), bit for bit, with one test for all rows: the
+/// plain products are kept when their own product is finite and non-zero, which makes
+/// each of them finite and non-zero (`0 x anything` is 0 or NaN, `inf x non-zero` is inf
+/// or NaN) and so equal to its `safe_product`. Otherwise (a zero factor, an over- or
+/// underflowing intermediate, or only the test's own product out of range) each row is
+/// tested and, where needed, zeroed or rescaled as `safe_product` does. Rows of
+/// different lengths are padded with leading factors `1` (exact in both forms).
+#[inline(always)]
+#[must_use]
+pub fn safe_sum_of_products<const K: usize, const N: usize>(rows: [[f64; K]; N]) -> f64 {
+    // Loops rather than `array::map`, which is not always inlined.
+    let mut plain = [0.0; N];
+    for (p, r) in plain.iter_mut().zip(&rows) {
+        *p = r.iter().fold(1.0, |p, &f| p * f);
+    }
+    let all = plain.iter().fold(1.0, |p, &f| p * f);
+    if !finite_nonzero(all) {
+        for (p, r) in plain.iter_mut().zip(rows) {
+            *p = safe_product(r);
+        }
+    }
+    plain.into_iter().reduce(|s, p| s + p).unwrap_or(0.0)
 }
 
 /// [`safe_product`] of the factors `factors` yields (one lane of a lane product).
@@ -177,7 +209,7 @@ pub(crate) fn adhesion_region_with<T: Scalar, const MOMENT: bool>(
                 fy: f * ey,
                 mz: if MOMENT {
                     -l * l * qa * ey * (a * 0.25 - a * a / 3.0)
-                        - T::product(&[l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a])
+                        - T::product([l / 3.0, one / ky - one / kx, qa, qa, ex, ey, a])
                 } else {
                     T::cst(0.0)
                 },
@@ -273,7 +305,7 @@ pub(crate) fn sliding_region_with<T: Scalar, const MOMENT: bool>(
                 fx: -fz * mx * load,
                 fy: -fz * my * load,
                 mz: if MOMENT {
-                    -fz * my * l * arm + T::product(&[fz, fz / l, mx, my, one / kx - one / ky, sq])
+                    -fz * my * l * arm + T::product([fz, fz / l, mx, my, one / kx - one / ky, sq])
                 } else {
                     T::cst(0.0)
                 },
@@ -420,7 +452,7 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
 #[must_use]
 pub fn carcass_moment<T: Scalar>(fx: T, fy: T, kx: T, ky: T) -> T {
     let one = T::cst(1.0);
-    T::product(&[fx, fy, one / kx - one / ky])
+    T::product([fx, fy, one / kx - one / ky])
 }
 
 #[cfg(test)]
@@ -508,19 +540,83 @@ mod tests {
     #[test]
     fn safe_product_avoids_spurious_overflow_and_nan() {
         // Ordinary inputs: the plain product, bit for bit.
-        assert_eq!(safe_product(&[3.0, 0.1, 7.0]), 3.0 * 0.1 * 7.0);
+        assert_eq!(safe_product([3.0, 0.1, 7.0]), 3.0 * 0.1 * 7.0);
         // inf x 0 from a huge factor and a zero stress: exactly 0.
-        assert_eq!(safe_product(&[1e200, 1e200, 0.0]), 0.0);
+        assert_eq!(safe_product([1e200, 1e200, 0.0]), 0.0);
         // Overflowing and underflowing intermediates, representable result.
-        let p = safe_product(&[1e300, 1e300, 1e-300, 1e-250]);
+        let p = safe_product([1e300, 1e300, 1e-300, 1e-250]);
         assert!((p - 1e50).abs() <= 1e-15 * 1e50, "{p}");
-        let p = safe_product(&[1e-300, 1e-300, 1e300, 1e250]);
+        let p = safe_product([1e-300, 1e-300, 1e300, 1e250]);
         assert!((p - 1e-50).abs() <= 1e-15 * 1e-50, "{p}");
-        let p = safe_product(&[-2.0, 1e300, 1e300, 1e-300]);
+        let p = safe_product([-2.0, 1e300, 1e300, 1e-300]);
         assert!((p + 2e300).abs() <= 1e-15 * 2e300, "{p}");
         // A product that is not representable stays infinite (with its sign).
-        assert_eq!(safe_product(&[1e300, -1e300]), f64::NEG_INFINITY);
-        assert_eq!(safe_product(&[]), 1.0);
+        assert_eq!(safe_product([1e300, -1e300]), f64::NEG_INFINITY);
+        assert_eq!(safe_product([]), 1.0);
+    }
+
+    #[test]
+    fn sum_of_products_is_the_sum_of_safe_products_bit_for_bit() {
+        let cases: [[[f64; 4]; 3]; 8] = [
+            // Ordinary: the plain products.
+            [
+                [3.0, 0.1, 7.0, -2.5],
+                [1.5, -0.2, 9.0, 4.0],
+                [0.7, 0.3, 1e-3, 8.0],
+            ],
+            // A zero row (no lateral slip): exactly zero, also next to an infinite factor.
+            [
+                [3.0, 0.1, 7.0, -2.5],
+                [1.5, -0.0, 9.0, 4.0],
+                [1e200, 1e200, 0.0, 1e200],
+            ],
+            // Every row zero, negative zeros among them: +0.
+            [
+                [-0.0, 1.0, 1.0, 1.0],
+                [1.0, -0.0, -1.0, 1.0],
+                [0.0, 2.0, 3.0, 4.0],
+            ],
+            // Overflowing and underflowing intermediates of representable products.
+            [
+                [1e300, 1e300, 1e-300, 1e-250],
+                [1e-200, 1e-200, 1e200, 1e200],
+                [1.0; 4],
+            ],
+            // A product that is not representable stays infinite.
+            [[1e300, -1e300, 1.0, 1.0], [1.0, 2.0, 3.0, 4.0], [1.0; 4]],
+            // Every row finite and non-zero but their product out of range.
+            [
+                [1e200, 1.0, 1.0, 1.0],
+                [1e200, 1.0, 1.0, 1.0],
+                [-3.0, 1.0, 1.0, 1.0],
+            ],
+            [
+                [1e-200, 1.0, 1.0, 1.0],
+                [1e-200, 1.0, 1.0, 1.0],
+                [5.0, 1.0, 1.0, 1.0],
+            ],
+            // Leading factors 1 pad a row without changing it.
+            [
+                [1.0, 1.0, 1e-300, 1e-300],
+                [1.0, 1e300, 1e300, 1e-300],
+                [1.0, 1.0, 1.0, 0.5],
+            ],
+        ];
+        for rows in cases {
+            let want = rows
+                .iter()
+                .map(|r| safe_product(*r))
+                .reduce(|s, p| s + p)
+                .unwrap();
+            let got = safe_sum_of_products(rows);
+            assert_eq!(got.to_bits(), want.to_bits(), "{rows:?}: {got} vs {want}");
+        }
+        assert_eq!(safe_product([1.0, 1.0, 1e-300, 1e-300]), 0.0);
+        assert_eq!(
+            safe_product([1.0, 1e-300, 1e-300]),
+            safe_product([1e-300, 1e-300])
+        );
+        assert_eq!(safe_sum_of_products::<2, 0>([]), 0.0);
     }
 
     #[test]

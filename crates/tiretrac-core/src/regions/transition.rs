@@ -217,15 +217,17 @@ pub(crate) fn linear_transition_region_with<T: Scalar, const MOMENT: bool>(
                     let (kx, ky) = tread_stiffness(tire);
                     let half = T::cst(0.5);
                     let arm = linear_product(h, (half - start, half - end), (y1, y2));
-                    // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_product`).
+                    // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_sum_of_products`).
                     let one = T::cst(1.0);
                     let c = one / kx - one / ky;
                     // The weights h 2/6, h 1/6, h 1/6, h 2/6 of `<qx, qy>`.
                     let (w2, w1) = (h * 2.0 / 6.0, h / 6.0);
-                    let compliance = T::product(&[l, c, x1, y1, w2])
-                        + T::product(&[l, c, x1, y2, w1])
-                        + T::product(&[l, c, x2, y1, w1])
-                        + T::product(&[l, c, x2, y2, w2]);
+                    let compliance = T::sum_of_products([
+                        [l, c, x1, y1, w2],
+                        [l, c, x1, y2, w1],
+                        [l, c, x2, y1, w1],
+                        [l, c, x2, y2, w2],
+                    ]);
                     -l * l * arm + compliance
                 } else {
                     T::cst(0.0)
@@ -426,13 +428,15 @@ pub(crate) fn parabolic_transition_region_with<T: Scalar, const MOMENT: bool>(
                     let p1 = pressure.moment1(end) - pressure.moment1(start);
                     let sq = pressure.square_integral(end) - pressure.square_integral(start);
                     let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
-                    // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_product`).
+                    // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_sum_of_products`).
                     let one = T::cst(1.0);
                     let c = one / kx - one / ky;
-                    let compliance = T::product(&[l, c, load, load, mx, my, sq])
-                        + T::product(&[l, c, load, mx, dy, pw])
-                        + T::product(&[l, c, load, my, dx, pw])
-                        + T::product(&[l, c, dx, dy, w2]);
+                    let compliance = T::sum_of_products([
+                        [l, c, load, load, mx, my, sq],
+                        [one, l, c, load, mx, dy, pw],
+                        [one, l, c, load, my, dx, pw],
+                        [one, one, l, c, dx, dy, w2],
+                    ]);
                     -l * l * arm + compliance
                 } else {
                     T::cst(0.0)
