@@ -304,6 +304,21 @@ impl<'a, T: Scalar, P: TireValues<T>, D: PressureShape<T>> SlidingStress<'a, T, 
     }
 }
 
+impl<T: Scalar, P: TireValues<T>> SlidingStress<'_, T, P> {
+    /// The [`Pressure`] integrals a sliding stress's closed forms use over
+    /// `start <= t <= end`: `(P0, P1, Q) = (int p, int t p, int p^2)`.
+    #[inline(always)]
+    #[must_use]
+    pub fn pressure_integrals(&self, start: T, end: T) -> (T, T, T) {
+        let p = self.pressure;
+        (
+            p.moment0(end) - p.moment0(start),
+            p.moment1(end) - p.moment1(start),
+            p.square_integral(end) - p.square_integral(start),
+        )
+    }
+}
+
 /// The fully developed sliding region `xi_0 <= xi <= L` as a value: the
 /// [`SlidingStress`] `w q = (Fz/L) p(xi/L) (m_x, m_y)` and the elastic tread
 /// displacement it produces, `u = w qx/(w kx)`, `v = w qy/(w ky)`. With `t0 = xi_0 / L`,
@@ -323,15 +338,12 @@ pub struct Sliding<'a, T = f64, P = TireParams, D = Pressure> {
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for Sliding<'_, T, P> {
     #[inline(always)]
     fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
-        let (start, s) = (self.start, &self.stress);
-        let (pressure, fz) = (s.pressure, s.fz);
-        let l = s.tire.contact_length();
+        let (s, one) = (&self.stress, T::cst(1.0));
+        let (load, p1, sq) = s.pressure_integrals(self.start, one);
+        let (fz, l) = (s.fz, s.tire.contact_length());
         let (kx, ky) = tread_stiffness(s.tire);
         let (mx, my) = s.friction;
-        let one = T::cst(1.0);
-        let load = one - pressure.moment0(start);
-        let arm = load * 0.5 - (pressure.moment1(one) - pressure.moment1(start));
-        let sq = pressure.square_integral(one) - pressure.square_integral(start);
+        let arm = load * 0.5 - p1;
         RegionForces {
             fx: -fz * mx * load,
             fy: -fz * my * load,

@@ -16,7 +16,7 @@
 //! Their integrals are the regions' [`RegionForces`]: `Fx = -int w qx`, `Fy = -int w qy`,
 //! `Mz = -int [(L/2 - xi - u) w qy + v w qx] dxi` (the tread part of eq. 25).
 
-use super::{RegionField, RegionForces, RegionValue, SlidingStress, TreadPoint};
+use super::{RegionField, RegionForces, RegionValue, Sliding, SlidingStress, TreadPoint};
 use crate::params::{TireParams, TireValues};
 use crate::patch::Region;
 use crate::pressure::{Pressure, PressureShape};
@@ -133,23 +133,22 @@ pub struct RelaxingSliding<'a, T = f64, P = TireParams, D = Pressure> {
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for RelaxingSliding<'_, T, P> {
     #[inline(always)]
     fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
-        let start = self.start;
-        let SlidingStress {
-            tire,
-            friction: (mx, my),
-            pressure,
-            fz,
-        } = self.stress;
-        let l = tire.contact_length();
-        let (u0, v0) = self.start_displacement;
+        // The stress is the fully developed sliding region's, and so are the forces;
+        // the moment takes the prescribed displacements.
+        let s = &self.stress;
+        let sliding = Sliding {
+            stress: SlidingStress::new(s.tire, s.pressure, s.fz, s.friction),
+            start: self.start,
+        };
         let one = T::cst(1.0);
-        let p0 = one - pressure.moment0(start);
-        let p1 = pressure.moment1(one) - pressure.moment1(start);
-        let mean_profile = (p0 - p1) / (one - start);
+        let (p0, p1, _) = s.pressure_integrals(self.start, one);
+        let (fz, l) = (s.fz, s.tire.contact_length());
+        let (mx, my) = s.friction;
+        let (u0, v0) = self.start_displacement;
+        let mean_profile = (p0 - p1) / (one - self.start);
         RegionForces {
-            fx: -fz * mx * p0,
-            fy: -fz * my * p0,
             mz: -fz * my * l * (p0 * 0.5 - p1) + fz * (u0 * my - v0 * mx) * mean_profile,
+            ..sliding.nonempty_integral::<false>()
         }
     }
 

@@ -294,26 +294,19 @@ pub struct ParabolicTransition<'a, T = f64, P = TireParams, D = Pressure> {
 impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, P> {
     #[inline(always)]
     fn nonempty_integral<const MOMENT: bool>(&self) -> RegionForces<T> {
-        let (start, end) = (self.start, self.end);
-        let SlidingStress {
-            tire,
-            friction: (mx, my),
-            pressure,
-            fz,
-        } = self.stress;
-        let l = tire.contact_length();
+        let (start, end, s) = (self.start, self.end, &self.stress);
+        let (fz, l) = (s.fz, s.tire.contact_length());
+        let (mx, my) = s.friction;
         let load = fz / l;
-        let n_start = load * pressure.shape(start);
+        let n_start = load * s.pressure.shape(start);
         let (dx, dy) = (self.q_start.0 - n_start * mx, self.q_start.1 - n_start * my);
-        let (w0, w1, w2, pw) = exit_anchored_integrals(pressure, start, end);
-        let p0 = pressure.moment0(end) - pressure.moment0(start);
+        let (w0, w1, w2, pw) = exit_anchored_integrals(s.pressure, start, end);
+        let (p0, p1, sq) = s.pressure_integrals(start, end);
         RegionForces {
             fx: -(fz * mx * p0 + l * dx * w0),
             fy: -(fz * my * p0 + l * dy * w0),
             mz: if MOMENT {
-                let (kx, ky) = tread_stiffness(tire);
-                let p1 = pressure.moment1(end) - pressure.moment1(start);
-                let sq = pressure.square_integral(end) - pressure.square_integral(start);
+                let (kx, ky) = tread_stiffness(s.tire);
                 let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
                 // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_product`).
                 let one = T::cst(1.0);
