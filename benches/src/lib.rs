@@ -328,3 +328,23 @@ pub fn scenario_points<M: TractionModel + ?Sized>(
 pub fn cycle(points: &[OperatingPoint], n: usize) -> Vec<OperatingPoint> {
     points.iter().copied().cycle().take(n).collect()
 }
+
+/// A tyre on which evaluations go beyond the floating-point range: huge load on a huge
+/// contact with a laterally very soft tread, sliding almost everywhere, where the exact
+/// sliding-region moment `~ Fz^2 mu^2 L/(2 Calpha)` is beyond `f64` (at e.g.
+/// `sx = 0.5`, `alpha = 0.3`, `Fz = 1e100`, `V = 0`).
+#[must_use]
+pub fn overflowing_tire() -> TireParams {
+    TireParams::new(tiretrac_core::TireData {
+        contact_length: 1e100,
+        carcass_stiffness_x: 1000.0,
+        carcass_stiffness_y: 500.0,
+        braking_stiffness: 1e100,
+        cornering_stiffness: 1e-100,
+        static_friction: 1e-40,
+        speed_sensitivity: 0.0,
+        sliding_friction_x: 0.9,
+        sliding_friction_y: 0.9,
+    })
+    .unwrap_or_else(|e| panic!("the overflowing tyre is valid: {e}"))
+}

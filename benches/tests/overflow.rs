@@ -3,24 +3,13 @@
 //! load on a huge contact with a laterally very soft tread, sliding almost everywhere,
 //! where the exact sliding-region moment `~ Fz^2 mu^2 L/(2 Calpha)` (5e319) is beyond `f64`.
 
+use tiretrac_benches::overflowing_tire;
 use tiretrac_core::batch::EvaluateSlices;
 use tiretrac_core::batch::{Column, Inputs, InvalidPoint, OnInvalid, Outputs};
-use tiretrac_core::{DomainError, Error, HsriNbs2, Isa, TireData, TireParams, TractionModel};
+use tiretrac_core::{DomainError, Error, HsriNbs2, Isa, TractionModel};
 
 fn extreme() -> (HsriNbs2, [f64; 4]) {
-    let tire = TireParams::new(TireData {
-        contact_length: 1e100,
-        carcass_stiffness_x: 1000.0,
-        carcass_stiffness_y: 500.0,
-        braking_stiffness: 1e100,
-        cornering_stiffness: 1e-100,
-        static_friction: 1e-40,
-        speed_sensitivity: 0.0,
-        sliding_friction_x: 0.9,
-        sliding_friction_y: 0.9,
-    })
-    .unwrap();
-    (HsriNbs2::new(tire), [0.5, 0.3, 1e100, 0.0])
+    (HsriNbs2::new(overflowing_tire()), [0.5, 0.3, 1e100, 0.0])
 }
 
 #[test]

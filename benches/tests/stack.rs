@@ -5,8 +5,9 @@
 //! exactly the budget. Meaningful in the unoptimised build `cargo test` makes, where the
 //! frames are largest; a stack overflow aborts the test binary.
 
+use tiretrac_benches::overflowing_tire;
 use tiretrac_core::batch::{Column, EvaluateSlices, Inputs, OnInvalid, Outputs, STACK_BUDGET};
-use tiretrac_core::{AnyModel, Goodyear, Isa, Pressure, TireData, TireParams, MODEL_NAMES};
+use tiretrac_core::{AnyModel, Goodyear, Isa, Pressure, TireParams, MODEL_NAMES};
 
 /// Every model of the registry on `tire`, Goodyear also with uniform pressure.
 fn models(tire: TireParams) -> Vec<AnyModel> {
@@ -19,22 +20,6 @@ fn models(tire: TireParams) -> Vec<AnyModel> {
         Pressure::Uniform,
     )));
     v
-}
-
-/// A tire on which some points overflow (huge contact, laterally very soft tread).
-fn extreme() -> TireParams {
-    TireParams::new(TireData {
-        contact_length: 1e100,
-        carcass_stiffness_x: 1000.0,
-        carcass_stiffness_y: 500.0,
-        braking_stiffness: 1e100,
-        cornering_stiffness: 1e-100,
-        static_friction: 1e-40,
-        speed_sensitivity: 0.0,
-        sliding_friction_x: 0.9,
-        sliding_friction_y: 0.9,
-    })
-    .unwrap()
 }
 
 fn every_call() -> usize {
@@ -53,7 +38,7 @@ fn every_call() -> usize {
         v: Column::Scalar(20.0),
     };
     let mut calls = 0;
-    for tire in [TireParams::fr70_14(), extreme()] {
+    for tire in [TireParams::fr70_14(), overflowing_tire()] {
         for m in models(tire) {
             for isa in Isa::available() {
                 for moment in [false, true] {
