@@ -64,6 +64,12 @@ impl PatchPoint {
     /// contact; the longitudinal stress at the lateral offset `-v`.
     #[must_use]
     pub fn moment_density(&self, contact_length: f64) -> f64 {
-        -((0.5 * contact_length - self.xi - self.u) * self.qy + self.v * self.qx)
+        let tread = crate::regions::TreadPoint {
+            qx: self.qx,
+            qy: self.qy,
+            u: self.u,
+            v: self.v,
+        };
+        tread.moment_density(self.xi, contact_length)
     }
 }

@@ -51,8 +51,9 @@ pub trait PressureShape<T: Scalar = f64>: Copy {
     /// Weight `w(t)` of the parabolic transition region `start <= t <= end`: 1 at the
     /// adhesion limit `start`, 0 at the transition limit `end`; the transition stress is
     /// the sliding stress plus `w` times its mismatch at the adhesion limit (see
-    /// [`ParabolicTransition`](crate::regions::ParabolicTransition)).
-    fn transition_weight(&self, start: T, end: T, t: T) -> T;
+    /// [`ParabolicTransition`](crate::regions::ParabolicTransition)). `shapes` are the
+    /// shape values `(p(start), p(t))`, which the caller has.
+    fn transition_weight(&self, start: T, end: T, t: T, shapes: (T, T)) -> T;
 }
 
 impl<T: Scalar> PressureShape<T> for Pressure {
@@ -70,7 +71,7 @@ impl<T: Scalar> PressureShape<T> for Pressure {
     /// [`exit_anchored_weight`](crate::regions::transition::exit_anchored_weight), whose
     /// integrals are closed-form (the reconstructed HSRI-NBS-III transition).
     #[inline(always)]
-    fn transition_weight(&self, start: T, end: T, t: T) -> T {
+    fn transition_weight(&self, start: T, end: T, t: T, _shapes: (T, T)) -> T {
         crate::regions::transition::exit_anchored_weight(start, end, t)
     }
 }

@@ -366,9 +366,9 @@ struct Contact<'a> {
 }
 
 impl Contact<'_> {
-    /// The fields at `xi` \[length\] of the region `region`: its own field, with Sakai's
+    /// The field at `xi` \[length\] of the region `region`: its own, with Sakai's
     /// simplified displacements where the moment uses them.
-    fn point(&self, region: Region, xi: f64) -> PatchPoint {
+    fn field(&self, region: Region, xi: f64) -> TreadPoint {
         let k = match region {
             Region::Adhesion => 0,
             Region::Transition => 1,
@@ -379,6 +379,13 @@ impl Contact<'_> {
             let d = r.field(xi);
             (p.u, p.v) = (d.u, d.v);
         }
+        p
+    }
+
+    /// The fields at `xi` \[length\] of the region `region`: its [`field`](Self::field)
+    /// and the pressure.
+    fn point(&self, region: Region, xi: f64) -> PatchPoint {
+        let p = self.field(region, xi);
         PatchPoint {
             xi,
             pressure: self.pressure.line_load(self.fz, self.l, xi),
@@ -595,8 +602,9 @@ impl ContactPatchModel {
         for (region, lo, hi) in spans {
             // Each region's own field over its span, at t = xi / L.
             let integrand = |t: f64| {
-                let p = c.point(region, t * l);
-                [p.qx, p.qy, p.moment_density(l)]
+                let xi = t * l;
+                let p = c.field(region, xi);
+                [p.qx, p.qy, p.moment_density(xi, l)]
             };
             let part = integrate(&integrand, lo, hi, breaks, scale).map_err(not_converged)?;
             for (acc, x) in sum.iter_mut().zip(part) {

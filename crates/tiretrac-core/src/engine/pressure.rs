@@ -377,9 +377,9 @@ impl PressureShape for &PressureDistribution {
     /// pressure. Equal to the exit-anchored parabola for parabolic pressure; 0 without an
     /// adhesion region (`start = 0`, where `p(start)` may vanish).
     #[inline]
-    fn transition_weight(&self, start: f64, end: f64, t: f64) -> f64 {
+    fn transition_weight(&self, start: f64, end: f64, t: f64, (p_start, p): (f64, f64)) -> f64 {
         if start > 0.0 {
-            (start / t) * ((end - t) / (end - start)) * (self.shape(t) / self.shape(start))
+            (start / t) * ((end - t) / (end - start)) * (p / p_start)
         } else {
             0.0
         }

@@ -24,6 +24,15 @@ pub struct TreadPoint<T = f64> {
     pub v: T,
 }
 
+impl TreadPoint {
+    /// The moment density of eq. (25) at `xi` on a contact of length `l`
+    /// ([`PatchPoint::moment_density`]).
+    #[must_use]
+    pub fn moment_density(&self, xi: f64, l: f64) -> f64 {
+        -((0.5 * l - xi - self.u) * self.qy + self.v * self.qx)
+    }
+}
+
 impl<T: Scalar> TreadPoint<T> {
     /// The elastic tread under the line loads `q`: `u = w qx/(w kx)`, `v = w qy/(w ky)`
     /// with the tread stiffness `k = (w kx, w ky)` of

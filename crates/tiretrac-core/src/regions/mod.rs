@@ -296,9 +296,14 @@ impl<'a, T: Scalar, P: TireValues<T>, D: PressureShape<T>> SlidingStress<'a, T, 
     #[inline(always)]
     #[must_use]
     pub fn at(&self, xi: T) -> (T, T) {
-        let n = self
-            .pressure
-            .line_load(self.fz, self.tire.contact_length(), xi);
+        self.at_shape(self.pressure.shape(xi / self.tire.contact_length()))
+    }
+
+    /// The line load `w q` where the pressure shape is `p` [force/length].
+    #[inline(always)]
+    #[must_use]
+    pub fn at_shape(&self, p: T) -> (T, T) {
+        let n = self.fz / self.tire.contact_length() * p;
         let (mx, my) = self.friction;
         (n * mx, n * my)
     }

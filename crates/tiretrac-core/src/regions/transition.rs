@@ -334,13 +334,15 @@ impl<T: Scalar, P: TireValues<T>, D: PressureShape<T>> RegionField<T>
     const REGION: Region = Region::Transition;
 
     fn field(&self, xi: T) -> TreadPoint<T> {
-        let l = self.stress.tire.contact_length();
-        let (sx, sy) = self.stress.at(xi);
-        let (sx0, sy0) = self.stress.at(self.start * l);
-        let w = self
-            .stress
+        let (s, l) = (&self.stress, self.stress.tire.contact_length());
+        // The shape at `xi` and at the adhesion limit `xi_a = start L`.
+        let (t, p) = (xi / l, s.pressure.shape(xi / l));
+        let p_start = s.pressure.shape(self.start * l / l);
+        let (sx, sy) = s.at_shape(p);
+        let (sx0, sy0) = s.at_shape(p_start);
+        let w = s
             .pressure
-            .transition_weight(self.start, self.end, xi / l);
+            .transition_weight(self.start, self.end, t, (p_start, p));
         let (qx, qy) = self.q_start;
         TreadPoint::elastic(
             (sx + (qx - sx0) * w, sy + (qy - sy0) * w),
