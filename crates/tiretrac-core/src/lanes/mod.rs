@@ -269,6 +269,31 @@ impl<const N: usize> Scalar for Lanes<N> {
         }
         product_lanes(&factors)
     }
+    #[inline(always)]
+    fn sum_of_products<const K: usize, const R: usize>(rows: [[Self; K]; R]) -> Self {
+        // `regions::safe_sum_of_products` lane by lane: the plain products where their
+        // own product is finite and non-zero on every lane (one test), else each row's
+        // `product` (which keeps the plain product on the lanes where it is finite and
+        // non-zero: the same bits).
+        let mut plain = [Self::splat(0.0); R];
+        for (p, r) in plain.iter_mut().zip(&rows) {
+            *p = r.iter().fold(Self::splat(1.0), |p, &f| p * f);
+        }
+        let all = plain.iter().fold(Self::splat(1.0), |p, &f| p * f);
+        let ok = all
+            .0
+            .iter()
+            .fold(true, |ok, &p| ok & (p * 0.0 == 0.0) & (p != 0.0));
+        if !ok {
+            for (p, r) in plain.iter_mut().zip(rows) {
+                *p = Self::product(r);
+            }
+        }
+        plain
+            .into_iter()
+            .reduce(|s, p| s + p)
+            .unwrap_or(Self::splat(0.0))
+    }
 }
 
 /// `slip::sin_cos` lane by lane (some lane outside `|x| <= pi/2`).
