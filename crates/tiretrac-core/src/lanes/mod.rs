@@ -253,40 +253,22 @@ impl<const N: usize> Scalar for Lanes<N> {
     }
     #[inline(always)]
     fn product<const K: usize>(factors: [Self; K]) -> Self {
-        // `regions::safe_product` lane by lane: the plain product where it is finite and
-        // non-zero, exactly zero where a factor is zero, rescaled (cold) elsewhere.
         let naive = factors.iter().fold(Self::splat(1.0), |p, &f| p * f);
-        // Finite and non-zero, as `regions::safe_product` tests it.
-        let plain = LaneMask(naive.0.map(|p| (p * 0.0 == 0.0) & (p != 0.0)));
-        if plain.all() {
-            return naive;
-        }
-        let zero = factors
-            .iter()
-            .fold(LaneMask([false; N]), |z, f| z | f.is_eq(Self::splat(0.0)));
-        if (plain | zero).all() {
-            return Self::select(plain, naive, Self::splat(0.0));
-        }
-        product_lanes(&factors)
+        safe_lanes(naive, &factors)
     }
     #[inline(always)]
     fn sum_of_products<const K: usize, const R: usize>(rows: [[Self; K]; R]) -> Self {
         // `regions::safe_sum_of_products` lane by lane: the plain products where their
         // own product is finite and non-zero on every lane (one test), else each row's
-        // `product` (which keeps the plain product on the lanes where it is finite and
-        // non-zero: the same bits).
+        // plain product made safe as `product` does (the same bits).
         let mut plain = [Self::splat(0.0); R];
         for (p, r) in plain.iter_mut().zip(&rows) {
             *p = r.iter().fold(Self::splat(1.0), |p, &f| p * f);
         }
         let all = plain.iter().fold(Self::splat(1.0), |p, &f| p * f);
-        let ok = all
-            .0
-            .iter()
-            .fold(true, |ok, &p| ok & (p * 0.0 == 0.0) & (p != 0.0));
-        if !ok {
-            for (p, r) in plain.iter_mut().zip(rows) {
-                *p = Self::product(r);
+        if !finite_nonzero(all).all() {
+            for (p, r) in plain.iter_mut().zip(&rows) {
+                *p = safe_lanes(*p, r);
             }
         }
         plain
@@ -294,6 +276,30 @@ impl<const N: usize> Scalar for Lanes<N> {
             .reduce(|s, p| s + p)
             .unwrap_or(Self::splat(0.0))
     }
+}
+
+/// Whether each lane of `x` is finite and non-zero, as `regions::safe_product` tests it.
+#[inline(always)]
+fn finite_nonzero<const N: usize>(x: Lanes<N>) -> LaneMask<N> {
+    LaneMask(x.0.map(|p| (p * 0.0 == 0.0) & (p != 0.0)))
+}
+
+/// `regions::safe_product` of `factors` lane by lane, given their plain product `naive`:
+/// `naive` where it is finite and non-zero, exactly zero where a factor is zero,
+/// rescaled (cold) elsewhere.
+#[inline(always)]
+fn safe_lanes<const N: usize>(naive: Lanes<N>, factors: &[Lanes<N>]) -> Lanes<N> {
+    let plain = finite_nonzero(naive);
+    if plain.all() {
+        return naive;
+    }
+    let zero = factors
+        .iter()
+        .fold(LaneMask([false; N]), |z, f| z | f.is_eq(Lanes::splat(0.0)));
+    if (plain | zero).all() {
+        return Lanes::select(plain, naive, Lanes::splat(0.0));
+    }
+    product_lanes(factors)
 }
 
 /// `slip::sin_cos` lane by lane (some lane outside `|x| <= pi/2`).
