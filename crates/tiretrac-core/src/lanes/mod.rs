@@ -281,7 +281,7 @@ impl<const N: usize> Scalar for Lanes<N> {
 /// Whether each lane of `x` is finite and non-zero, as `regions::safe_product` tests it.
 #[inline(always)]
 fn finite_nonzero<const N: usize>(x: Lanes<N>) -> LaneMask<N> {
-    LaneMask(x.0.map(|p| (p * 0.0 == 0.0) & (p != 0.0)))
+    LaneMask(x.0.map(crate::regions::finite_nonzero))
 }
 
 /// `regions::safe_product` of `factors` lane by lane, given their plain product `naive`:

@@ -108,7 +108,7 @@ pub fn safe_product<const K: usize>(factors: [f64; K]) -> f64 {
 /// Whether `x` is finite and non-zero, as two floating-point comparisons (`is_finite`
 /// compiles to integer tests of the bits).
 #[inline(always)]
-fn finite_nonzero(x: f64) -> bool {
+pub(crate) fn finite_nonzero(x: f64) -> bool {
     (x * 0.0 == 0.0) & (x != 0.0)
 }
 
