@@ -6,6 +6,10 @@
 //! engine evaluates any composition for any pressure, and its presets are the
 //! registry's compositions.
 
+use crate::contact::regions::Carcass;
+use crate::num::scalar::Scalar;
+use crate::types::params::TireValues;
+
 /// The friction coefficient that bounds the adhesion region, eq. (20).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[non_exhaustive]
@@ -139,4 +143,27 @@ impl Composition {
         moment: Moment::Tread,
         carcass: CarcassTerm::Springs,
     };
+
+    /// Whether the composition has an aligning moment (every [`Moment`] but
+    /// [`Moment::None`]).
+    #[must_use]
+    pub const fn has_aligning_moment(&self) -> bool {
+        !matches!(self.moment, Moment::None)
+    }
+
+    /// The carcass of the [`CarcassTerm`] for the tire values `tire` (eq. 23-26): the
+    /// tire's springs `Kx`, `Ky`; a base on `Ky` alone (`1/Kx = 0`, Sakai eq. 113); rigid,
+    /// and rigid too without an aligning moment.
+    #[inline(always)]
+    #[must_use]
+    pub fn carcass<T: Scalar>(&self, tire: &impl TireValues<T>) -> Carcass<T> {
+        match (self.has_aligning_moment(), self.carcass) {
+            (false, _) | (_, CarcassTerm::Rigid) => Carcass::Rigid,
+            (true, CarcassTerm::Springs) => Carcass::of(tire),
+            (true, CarcassTerm::LateralSpring) => Carcass::Springs {
+                kx: T::cst(f64::INFINITY),
+                ky: tire.carcass_stiffness_y(),
+            },
+        }
+    }
 }

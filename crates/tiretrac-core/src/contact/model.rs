@@ -75,12 +75,12 @@ impl<T: Copy, P> Copy for Given<'_, T, P> {}
 pub trait ContactModel: Copy {
     /// Registry name, e.g. `"hsri_nbs_1"`.
     const NAME: &'static str;
-    /// Whether the model defines an aligning moment (by default it does; without one,
-    /// `Traction::mz` is `None` and there is no carcass term).
-    const ALIGNING_MOMENT: bool = true;
     /// What the model is composed of besides its pressure: friction laws, sliding and
     /// transition stresses, adhesion stress, moment displacements and carcass term.
     const COMPOSITION: Composition;
+    /// Whether the model defines an aligning moment (that of its composition: without
+    /// one, `Traction::mz` is `None` and there is no carcass term).
+    const ALIGNING_MOMENT: bool = Self::COMPOSITION.has_aligning_moment();
     /// The model's pressure distribution along the contact length (by default).
     const PRESSURE: Pressure;
 
@@ -91,11 +91,12 @@ pub trait ContactModel: Copy {
         Self::PRESSURE
     }
 
-    /// The model's carcass (eq. 23-26) for the tire values `tire`; by default the tire's
-    /// springs `Kx`, `Ky`. Used only by a model with an aligning moment.
+    /// The model's carcass (eq. 23-26) for the tire values `tire`; by default that of
+    /// its composition ([`Composition::carcass`]). Used only by a model with an aligning
+    /// moment.
     #[inline(always)]
     fn carcass<T: Scalar>(&self, tire: &impl TireValues<T>) -> Carcass<T> {
-        Carcass::of(tire)
+        Self::COMPOSITION.carcass(tire)
     }
 
     /// The contact at `at`, unchecked (as [`TractionModel::evaluate_unchecked`](crate::TractionModel::evaluate_unchecked)).

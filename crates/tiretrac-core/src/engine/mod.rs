@@ -52,8 +52,7 @@ pub use crate::contact::pressure::table::{
 pub use numerics::{LIMIT_TOLERANCE, QUADRATURE_TOLERANCE};
 
 use crate::contact::composition::{
-    AdhesionStress, CarcassTerm, Composition, LimitFriction, Moment, SlidingFriction, SlidingLaw,
-    Transition,
+    AdhesionStress, Composition, LimitFriction, Moment, SlidingFriction, SlidingLaw, Transition,
 };
 use crate::contact::friction::tire_friction;
 use crate::contact::model::{ContactModel, Kernel};
@@ -61,7 +60,7 @@ use crate::contact::pressure::AdhesionLimit;
 use crate::contact::regions::prescribed::{elastic_gradient, tractive_effort_gradient};
 use crate::contact::regions::transition::adhesion_limit_stress;
 use crate::contact::regions::{
-    carcass_moment, region_at, Adhesion, FrozenSliding, LinearRegion, LinearTransition,
+    region_at, Adhesion, Carcass, FrozenSliding, LinearRegion, LinearTransition,
     ParabolicTransition, RegionField, RelaxingSliding, Sliding, SlidingStress as Stress,
     TreadPoint,
 };
@@ -548,23 +547,12 @@ impl TractionModel for ContactPatchModel {
     }
 
     fn has_aligning_moment(&self) -> bool {
-        self.pieces.moment != Moment::None
+        self.pieces.has_aligning_moment()
     }
 
-    fn carcass_moment(&self, fx: f64, fy: f64) -> f64 {
-        let tire = &self.tire;
-        match (self.pieces.moment, self.pieces.carcass) {
-            (Moment::None, _) | (_, CarcassTerm::Rigid) => 0.0,
-            (_, CarcassTerm::Springs) => carcass_moment(
-                fx,
-                fy,
-                tire.carcass_stiffness_x(),
-                tire.carcass_stiffness_y(),
-            ),
-            (_, CarcassTerm::LateralSpring) => {
-                carcass_moment(fx, fy, f64::INFINITY, tire.carcass_stiffness_y())
-            }
-        }
+    /// The composition's carcass ([`Composition::carcass`]).
+    fn carcass(&self) -> Carcass {
+        self.pieces.carcass(&self.tire)
     }
 
     fn with_tire(&self, tire: TireParams) -> Self {

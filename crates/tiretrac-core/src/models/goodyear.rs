@@ -30,7 +30,7 @@ use crate::contact::composition::{CarcassTerm, Composition, SlidingFriction, Sli
 use crate::contact::model::ContactModel;
 use crate::contact::model::Given;
 use crate::contact::pressure::Pressure;
-use crate::contact::regions::{Adhesion, Carcass, Contact, Regions, Sliding, SlidingStress};
+use crate::contact::regions::{Adhesion, Contact, Regions, Sliding, SlidingStress};
 use crate::models::model::{ClosedForm, TractionModel};
 use crate::num::scalar::Scalar;
 use crate::types::error::{DomainError, Error};
@@ -65,19 +65,14 @@ impl ContactModel for Pieces {
 
     const NAME: &'static str = "goodyear";
     /// Constant friction `mu0` throughout; the sliding stress opposes the slip-modulus
-    /// vector (eq. 82); a rigid carcass (eq. 90).
+    /// vector (eq. 82); a rigid carcass (`1/Kx = 1/Ky = 0`, eq. 90: the tire's `Kx`, `Ky`
+    /// are not used).
     const COMPOSITION: Composition = Composition {
         friction: SlidingFriction::Static,
         sliding: SlidingLaw::SlipModulus,
         carcass: CarcassTerm::Rigid,
         ..Composition::GENERAL
     };
-
-    /// Rigid carcass (`1/Kx = 1/Ky = 0`, eq. 90): no translation term; the tire's `Kx`,
-    /// `Ky` are not used.
-    fn carcass<T: Scalar>(&self, _tire: &impl TireValues<T>) -> Carcass<T> {
-        Carcass::Rigid
-    }
 
     /// The linear adhesion stress up to the limit of eq. (20) with the static `mu0`
     /// (parabolic: eq. 85), then `mu0 qz` along `-S` (eq. 82); the moment integrand of
@@ -94,12 +89,7 @@ impl ContactModel for Pieces {
             stress: SlidingStress::new(tire, pressure, at.fz, friction_of(tire, &slip)),
             start: limit.fraction,
         };
-        Contact {
-            regions: (Adhesion { tire, slip, limit }, sliding),
-            pressure,
-            adhesion_limit: limit,
-            transition_limit: limit.fraction,
-        }
+        Contact::without_transition((Adhesion { tire, slip, limit }, sliding), pressure, limit)
     }
 }
 

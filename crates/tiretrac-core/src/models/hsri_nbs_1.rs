@@ -13,55 +13,35 @@
 //! `f = 1` in complete adhesion and `f = a (2 - a)` otherwise; at lock (eq. 46)
 //! `F = -mu Fz (Cs sx, Calpha sy) / sqrt((Cs sx)^2 + (Calpha sy)^2)`.
 
-use crate::contact::composition::{CarcassTerm, Composition, LimitFriction, Moment, SlidingLaw};
+use crate::contact::composition::{CarcassTerm, LimitFriction, Moment, SlidingLaw};
 use crate::contact::friction::tire_friction;
-use crate::contact::model::ContactModel;
-use crate::contact::model::Given;
+use crate::contact::model::{ContactModel, Given};
 use crate::contact::pressure::{AdhesionLimit, Pressure};
-use crate::contact::regions::{Adhesion, Contact, FrozenSliding, Regions};
-use crate::models::model::ClosedForm;
+use crate::contact::regions::{Adhesion, Contact, FrozenSliding};
+use crate::models::model::contact_model;
 use crate::num::scalar::Scalar;
 use crate::types::params::TireValues;
 
-/// The pieces of HSRI-NBS-I (the table above); [`HsriNbs1`] is the model for one tire.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Pieces;
-
-impl ContactModel for Pieces {
-    const NAME: &'static str = "hsri_nbs_1";
+contact_model! {
+    /// The HSRI-NBS-I model: `HsriNbs1::new(tire)`. See the [module documentation](self).
+    pub type HsriNbs1 = ClosedForm<Pieces>("hsri_nbs_1", Pressure::Uniform);
     /// Dugoff's friction `mu = mu0 (1 - As Vs)` (eq. 30) "instead of `mu0`" also bounds
     /// the adhesion region (p. 22); the sliding region keeps the displacement frozen at its
-    /// adhesion-limit value (eq. 28-29); no aligning moment is derived (p. 26) and the
-    /// wheel is rigid.
-    const COMPOSITION: Composition = Composition {
+    /// adhesion-limit value (eq. 28-29); no aligning moment is derived (p. 26), so no
+    /// carcass term: a rigid wheel.
+    Composition {
         limit_friction: LimitFriction::SpeedDependent,
         sliding: SlidingLaw::FrozenDisplacement,
         moment: Moment::None,
         carcass: CarcassTerm::Rigid,
-        ..Composition::GENERAL
-    };
-    const PRESSURE: Pressure = Pressure::Uniform;
-    /// No aligning moment is derived (report p. 26), so no carcass term: a rigid wheel.
-    const ALIGNING_MOMENT: bool = false;
-
+    }
     /// Adhesion up to the limit, then the sliding region with the displacement frozen at
-    /// its adhesion-limit value (eq. 28-29).
-    // Always inlined: a few dozen operations, and inlined into the batch loop the
-    // unused moment terms of the shared region functions vanish.
-    #[inline(always)]
-    fn contact<T: Scalar, P: TireValues<T>>(
-        &self,
-        at: Given<'_, T, P>,
-    ) -> Contact<impl Regions<T>, T> {
-        let (tire, slip) = (at.tire, *at.slip);
+    /// its adhesion-limit value (eq. 28-29). (Inlined into the batch loop, the unused
+    /// moment terms of the shared region functions vanish.)
+    fn contact(&self, at) {
         let limit = adhesion_limit(at);
-        let adhesion = Adhesion { tire, slip, limit };
-        Contact {
-            regions: (adhesion, FrozenSliding { adhesion }),
-            pressure: Pieces::PRESSURE,
-            adhesion_limit: limit,
-            transition_limit: limit.fraction,
-        }
+        let adhesion = Adhesion { tire: at.tire, slip: *at.slip, limit };
+        Contact::without_transition((adhesion, FrozenSliding { adhesion }), Pieces::PRESSURE, limit)
     }
 }
 
@@ -73,6 +53,3 @@ fn adhesion_limit<T: Scalar, P: TireValues<T>>(at: Given<'_, T, P>) -> AdhesionL
     let l = at.tire.contact_length();
     Pieces::PRESSURE.adhesion_limit(mu, at.fz, l, at.slip.slip_modulus)
 }
-
-/// The HSRI-NBS-I model: `HsriNbs1::new(tire)`. See the [module documentation](self).
-pub type HsriNbs1 = ClosedForm<Pieces>;

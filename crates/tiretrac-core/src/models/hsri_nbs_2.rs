@@ -25,56 +25,34 @@
 //! [`Sliding`](crate::contact::regions::Sliding) plus [`carcass_moment`](crate::contact::regions::carcass_moment).
 //! Derivation: `docs/derivations/02-hsri-nbs-2.md`.
 
-use crate::contact::composition::{Composition, Transition};
-use crate::contact::model::ContactModel;
-use crate::contact::model::Given;
+use crate::contact::composition::Transition;
 use crate::contact::pressure::Pressure;
-use crate::contact::regions::transition::{adhesion_limit_stress, HsriContact};
-use crate::contact::regions::{Contact, LinearTransition, Regions};
-use crate::models::model::ClosedForm;
-use crate::num::scalar::Scalar;
-use crate::types::params::TireValues;
+use crate::contact::regions::transition::HsriContact;
+use crate::contact::regions::LinearTransition;
+use crate::models::model::contact_model;
 
-/// The pieces of HSRI-NBS-II (the table above); [`HsriNbs2`] is the model for one tire
-/// (use [`TireParams::with_rigid_carcass`](crate::TireParams::with_rigid_carcass) for
-/// the rigid carcass of Figure 37).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Pieces;
-
-impl ContactModel for Pieces {
-    const NAME: &'static str = "hsri_nbs_2";
+contact_model! {
+    /// The HSRI-NBS-II model: `HsriNbs2::new(tire)` (use
+    /// [`TireParams::with_rigid_carcass`](crate::TireParams::with_rigid_carcass) for the
+    /// rigid carcass of Figure 37). See the [module documentation](self).
+    pub type HsriNbs2 = ClosedForm<Pieces>("hsri_nbs_2", Pressure::Uniform);
     /// The general brush model with a linear transition region between the adhesion
     /// limit (static `mu0`, eq. 60) and full sliding at the dynamic `mu` of eq. (30), the
     /// triangle construction of Figures 9-12 (eq. 59-62).
-    const COMPOSITION: Composition = Composition {
-        transition: Transition::Linear,
-        ..Composition::GENERAL
-    };
-    const PRESSURE: Pressure = Pressure::Uniform;
-
+    Composition { transition: Transition::Linear }
     /// Adhesion, transition and sliding regions of the HSRI three-region contact; the
     /// adhesion limit with the static coefficient `mu0`, eq. (60).
-    #[inline(always)]
-    fn contact<T: Scalar, P: TireValues<T>>(
-        &self,
-        at: Given<'_, T, P>,
-    ) -> Contact<impl Regions<T>, T> {
-        let (tire, pressure, fz) = (at.tire, Pieces::PRESSURE, at.fz);
-        let c = HsriContact::of(tire, pressure, fz, at.v, *at.slip);
-        let (a, s) = (c.limit.fraction, c.transition_limit);
-        let l = tire.contact_length();
+    fn contact(&self, at) {
+        let c = HsriContact::of(at, Pieces::PRESSURE);
+        let (a, s, l) = (c.limit.fraction, c.transition_limit, at.tire.contact_length());
         // eq. (62): stresses follow the linear displacements, from q_a e to mu qz (cos, sin).
-        let q_end = pressure.line_load(fz, l, s * l);
-        let transition = LinearTransition {
-            tire,
+        let q_end = c.pressure.line_load(c.fz, l, s * l);
+        c.contact(LinearTransition {
+            tire: c.tire,
             start: a,
             end: s,
-            q_start: adhesion_limit_stress(&c.slip, c.limit),
+            q_start: c.limit_stress(),
             q_end: (q_end * c.friction.0, q_end * c.friction.1),
-        };
-        c.contact(tire, pressure, fz, transition)
+        })
     }
 }
-
-/// The HSRI-NBS-II model: `HsriNbs2::new(tire)`. See the [module documentation](self).
-pub type HsriNbs2 = ClosedForm<Pieces>;

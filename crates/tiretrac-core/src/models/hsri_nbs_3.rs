@@ -19,52 +19,31 @@
 //! (Appendix II). Complete adhesion only without slip; complete sliding (`xi_a = xi_s = 0`)
 //! before lock. Derivation and the rejected candidates: `docs/derivations/05-hsri-nbs-3.md`.
 
-use crate::contact::composition::{Composition, Transition};
-use crate::contact::model::ContactModel;
-use crate::contact::model::Given;
+use crate::contact::composition::Transition;
 use crate::contact::pressure::Pressure;
-use crate::contact::regions::transition::{adhesion_limit_stress, HsriContact};
-use crate::contact::regions::{Contact, ParabolicTransition, Regions, SlidingStress};
-use crate::models::model::ClosedForm;
-use crate::num::scalar::Scalar;
-use crate::types::params::TireValues;
+use crate::contact::regions::transition::HsriContact;
+use crate::contact::regions::{ParabolicTransition, SlidingStress};
+use crate::models::model::contact_model;
 
-/// The pieces of HSRI-NBS-III (the table above); [`HsriNbs3`] is the model for one tire
-/// (use [`TireParams::with_rigid_carcass`](crate::TireParams::with_rigid_carcass) for a
-/// rigid carcass).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Pieces;
-
-impl ContactModel for Pieces {
-    const NAME: &'static str = "hsri_nbs_3";
+contact_model! {
+    /// The HSRI-NBS-III model: `HsriNbs3::new(tire)` (use
+    /// [`TireParams::with_rigid_carcass`](crate::TireParams::with_rigid_carcass) for a
+    /// rigid carcass). See the [module documentation](self).
+    pub type HsriNbs3 = ClosedForm<Pieces>("hsri_nbs_3", Pressure::Parabolic);
     /// HSRI-NBS-II's pieces on the parabolic pressure, with the parabolic transition
     /// region of the reconstructed eq. (120-123).
-    const COMPOSITION: Composition = Composition {
-        transition: Transition::Parabolic,
-        ..Composition::GENERAL
-    };
-    const PRESSURE: Pressure = Pressure::Parabolic;
-
+    Composition { transition: Transition::Parabolic }
     /// Adhesion, transition and sliding regions of the HSRI three-region contact; the
     /// adhesion limit with the static coefficient `mu0`, eq. (118).
-    #[inline(always)]
-    fn contact<T: Scalar, P: TireValues<T>>(
-        &self,
-        at: Given<'_, T, P>,
-    ) -> Contact<impl Regions<T>, T> {
-        let (tire, pressure, fz) = (at.tire, Pieces::PRESSURE, at.fz);
-        let c = HsriContact::of(tire, pressure, fz, at.v, *at.slip);
+    fn contact(&self, at) {
+        let c = HsriContact::of(at, Pieces::PRESSURE);
         // Reconstructed eq. (120)-(123): parabola through (u_a, v_a), (u_s, v_s)(xi_s)
         // and 0 at the exit.
-        let transition = ParabolicTransition {
-            stress: SlidingStress::new(tire, pressure, fz, c.friction),
-            q_start: adhesion_limit_stress(&c.slip, c.limit),
+        c.contact(ParabolicTransition {
+            stress: SlidingStress::new(c.tire, c.pressure, c.fz, c.friction),
+            q_start: c.limit_stress(),
             start: c.limit.fraction,
             end: c.transition_limit,
-        };
-        c.contact(tire, pressure, fz, transition)
+        })
     }
 }
-
-/// The HSRI-NBS-III model: `HsriNbs3::new(tire)`. See the [module documentation](self).
-pub type HsriNbs3 = ClosedForm<Pieces>;

@@ -297,6 +297,66 @@ impl<M: ContactModel> ClosedForm<M> {
     }
 }
 
+/// Declares a contact model without options in its own file: the unit struct `Pieces`
+/// of its choices, their [`ContactModel`] implementation and the model type
+/// `ClosedForm<Pieces>`, from the model's name, pressure, composition (how it differs
+/// from [`Composition::GENERAL`]) and contact:
+///
+/// ```text
+/// contact_model! {
+///     /// The model type's documentation.
+///     pub type Model = ClosedForm<Pieces>("registry_name", Pressure::Uniform);
+///     /// Why the model is composed so.
+///     Composition { transition: Transition::Linear }
+///     /// The contact's documentation.
+///     fn contact(&self, at) { /* the contact from `at: Given<'_, T, P>` */ }
+/// }
+/// ```
+///
+/// `contact` is [`ContactModel::contact`] for any number type `T` and tire values `P`;
+/// always inlined. A model with options (Goodyear's pressure) implements
+/// [`ContactModel`] by hand.
+macro_rules! contact_model {
+    (
+        $(#[$model_doc:meta])*
+        pub type $model:ident = ClosedForm<$pieces:ident>($name:literal, $pressure:expr);
+        $(#[$composition_doc:meta])*
+        Composition { $($part:ident: $choice:expr),* $(,)? }
+        $(#[$contact_doc:meta])*
+        fn contact(&$self:ident, $at:ident) $contact:block
+    ) => {
+        #[doc = concat!(
+            "The pieces of [`", stringify!($model), "`]: the choices of the table of the ",
+            "[module documentation](self)."
+        )]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+        pub struct $pieces;
+
+        impl $crate::contact::model::ContactModel for $pieces {
+            const NAME: &'static str = $name;
+            $(#[$composition_doc])*
+            const COMPOSITION: $crate::contact::composition::Composition =
+                $crate::contact::composition::Composition {
+                    $($part: $choice,)*
+                    ..$crate::contact::composition::Composition::GENERAL
+                };
+            const PRESSURE: $crate::contact::pressure::Pressure = $pressure;
+
+            $(#[$contact_doc])*
+            #[inline(always)]
+            fn contact<T: $crate::num::scalar::Scalar, P: $crate::types::params::TireValues<T>>(
+                &$self,
+                $at: $crate::contact::model::Given<'_, T, P>,
+            ) -> $crate::contact::regions::Contact<impl $crate::contact::regions::Regions<T>, T>
+            $contact
+        }
+
+        $(#[$model_doc])*
+        pub type $model = $crate::models::model::ClosedForm<$pieces>;
+    };
+}
+pub(crate) use contact_model;
+
 impl<M: ContactModel> Kernel for ClosedForm<M> {
     /// The regions' integrals plus the carcass term (none without an aligning moment,
     /// or without `MOMENT`).

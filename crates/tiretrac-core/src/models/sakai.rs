@@ -26,54 +26,35 @@
 //! (those of the moment), so that integrating it reproduces forces and moment.
 //! Derivation: `docs/derivations/04-sakai.md`.
 
-use crate::contact::composition::{
-    AdhesionStress, CarcassTerm, Composition, Moment, SlidingFriction,
-};
+use crate::contact::composition::{AdhesionStress, CarcassTerm, Moment, SlidingFriction};
 use crate::contact::model::ContactModel;
-use crate::contact::model::Given;
 use crate::contact::pressure::Pressure;
 use crate::contact::regions::prescribed::tractive_effort_gradient;
 use crate::contact::regions::{
-    tread_stiffness, Carcass, Contact, LinearRegion, Regions, RelaxingSliding, SlidingStress,
+    tread_stiffness, Contact, LinearRegion, RelaxingSliding, SlidingStress,
 };
-use crate::models::model::{ClosedForm, TractionModel};
+use crate::models::model::{contact_model, TractionModel};
 use crate::num::scalar::Scalar;
 use crate::types::error::Error;
 use crate::types::operating::OperatingPoint;
 use crate::types::params::TireValues;
 use crate::types::slip::Slip;
 
-/// The pieces of the Sakai model (the table above); [`Sakai`] is the model for one tire
-/// (it uses `mu0`, `mu_x`, `mu_y`, `Cs`, `Calpha`, `L` and `Ky`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct Pieces;
-
-impl ContactModel for Pieces {
-    const NAME: &'static str = "sakai";
+contact_model! {
+    /// The Sakai model: `Sakai::new(tire)` (it uses `mu0`, `mu_x`, `mu_y`, `Cs`,
+    /// `Calpha`, `L` and `Ky`). See the [module documentation](self).
+    pub type Sakai = ClosedForm<Pieces>("sakai", Pressure::Parabolic);
     /// Orthotropic sliding friction `mu_x`, `mu_y` (Figure 20, eq. 106); the effective
     /// tractive effort raises the lateral adhesion stress (eq. 100-101); the moment uses
-    /// the simplified displacements of Figure 21 (eq. 114) and a base translating on `Ky`
-    /// only (eq. 113).
-    const COMPOSITION: Composition = Composition {
+    /// the simplified displacements of Figure 21 (eq. 114) and a base translating
+    /// laterally on `Ky` only: `1/Kx = 0`, so the carcass term is `-Fx Fy / Ky` (eq. 113,
+    /// 117).
+    Composition {
         friction: SlidingFriction::Orthotropic,
         adhesion: AdhesionStress::TractiveEffort,
         moment: Moment::Simplified,
         carcass: CarcassTerm::LateralSpring,
-        ..Composition::GENERAL
-    };
-    /// Parabolic (eq. 83, 102).
-    const PRESSURE: Pressure = Pressure::Parabolic;
-
-    /// eq. (113): the rigid tread base translates laterally on `Ky`; `1/Kx = 0`, so the
-    /// term is `-Fx Fy / Ky` (eq. 117).
-    #[inline(always)]
-    fn carcass<T: Scalar>(&self, tire: &impl TireValues<T>) -> Carcass<T> {
-        Carcass::Springs {
-            kx: T::cst(f64::INFINITY),
-            ky: tire.carcass_stiffness_y(),
-        }
     }
-
     /// Adhesion up to the limit of eq. (103)-(105) (the elastic stress `(kx u, ky v)`
     /// reaches `mu0 qz`, "the last term of (101)" and the beam deflection neglected;
     /// identical to Goodyear's eq. 85): the stresses of eq. (110) with the moment
@@ -81,11 +62,7 @@ impl ContactModel for Pieces {
     /// friction along the sliding velocity, `v` decreasing linearly from its
     /// adhesion-limit value to zero at the exit (Figure 21). Constant friction: the speed
     /// does not enter.
-    #[inline(always)]
-    fn contact<T: Scalar, P: TireValues<T>>(
-        &self,
-        at: Given<'_, T, P>,
-    ) -> Contact<impl Regions<T>, T> {
+    fn contact(&self, at) {
         let (tire, slip) = (at.tire, at.slip);
         let limit = Pieces::PRESSURE.static_adhesion_limit(tire, at.fz, slip);
         let (a, l) = (limit.fraction, tire.contact_length());
@@ -100,12 +77,7 @@ impl ContactModel for Pieces {
             start: a,
             start_displacement: (T::cst(0.0), a * l * slip.sy),
         };
-        Contact {
-            regions: (adhesion, sliding),
-            pressure: Pieces::PRESSURE,
-            adhesion_limit: limit,
-            transition_limit: a,
-        }
+        Contact::without_transition((adhesion, sliding), Pieces::PRESSURE, limit)
     }
 }
 
@@ -115,9 +87,6 @@ fn friction_of<T: Scalar>(tire: &impl TireValues<T>, slip: &Slip<T>) -> (T, T) {
     let (c, s) = slip.sliding_direction;
     (tire.sliding_friction_x() * c, tire.sliding_friction_y() * s)
 }
-
-/// The Sakai model: `Sakai::new(tire)`. See the [module documentation](self).
-pub type Sakai = ClosedForm<Pieces>;
 
 /// The jumps of the Sakai fields at the adhesion limit `xi_a` (value just behind minus
 /// value just ahead), eq. (106)-(110). All zero where no adhesion limit lies inside the

@@ -195,6 +195,21 @@ pub struct Contact<R, T = f64> {
     pub transition_limit: T,
 }
 
+impl<R, T: Copy> Contact<R, T> {
+    /// The contact of a model without a transition region: the regions, the pressure and
+    /// the adhesion limit, where sliding begins (`xi_s = xi_a`).
+    #[inline(always)]
+    #[must_use]
+    pub fn without_transition(regions: R, pressure: Pressure, limit: AdhesionLimit<T>) -> Self {
+        Contact {
+            regions,
+            pressure,
+            adhesion_limit: limit,
+            transition_limit: limit.fraction,
+        }
+    }
+}
+
 impl<T: Scalar, R: Regions<T>> Contact<R, T> {
     /// Forces, moment (tread part plus the `carcass` term; `None` for a model that
     /// defines no aligning moment) and limits: the sum of the regions' integrals, in any

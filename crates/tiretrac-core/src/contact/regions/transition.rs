@@ -18,25 +18,32 @@
 //! Derivation: `docs/derivations/02-hsri-nbs-2.md` and `05-hsri-nbs-3.md`.
 
 use crate::contact::friction::tire_friction;
+use crate::contact::model::Given;
 use crate::contact::pressure::{AdhesionLimit, Pressure, PressureShape};
 use crate::contact::regions::{
     tread_stiffness, Adhesion, Contact, RegionField, RegionForces, RegionValue, Sliding,
     SlidingStress, TreadPoint,
 };
 use crate::num::scalar::Scalar;
-use crate::types::operating::OperatingPoint;
 use crate::types::params::{TireParams, TireValues};
 use crate::types::patch::Region;
 use crate::types::slip::Slip;
 
 /// What one operating point fixes in an HSRI three-region contact (HSRI-NBS-II, III):
-/// the slip state, the adhesion limit with the static `mu0` (eq. 60 / 118), the transition
-/// limit with the dynamic `mu = mu0 (1 - As Vs)` (eq. 30, 59 / 119; `xi_s <= xi_a` means
-/// instantaneous transition and is reported as `xi_s = xi_a`, report p. 33) and the
-/// sliding friction vector `mu (cos theta, sin theta)` opposing the sliding velocity
-/// (eq. 52). The two models differ only in `pressure` and in their transition field.
+/// the tire, pressure and load, the slip state, the adhesion limit with the static `mu0`
+/// (eq. 60 / 118), the transition limit with the dynamic `mu = mu0 (1 - As Vs)` (eq. 30,
+/// 59 / 119; `xi_s <= xi_a` means instantaneous transition and is reported as
+/// `xi_s = xi_a`, report p. 33) and the sliding friction vector `mu (cos theta, sin theta)`
+/// opposing the sliding velocity (eq. 52). The two models differ only in `pressure` and
+/// in their transition field.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HsriContact<T = f64> {
+pub struct HsriContact<'a, T = f64, P = TireParams> {
+    /// The tire values.
+    pub tire: &'a P,
+    /// The pressure distribution.
+    pub pressure: Pressure,
+    /// `Fz` \[force\], `> 0`.
+    pub fz: T,
     /// The slip state.
     pub slip: Slip<T>,
     /// Adhesion limit (static friction).
@@ -47,49 +54,47 @@ pub struct HsriContact<T = f64> {
     pub friction: (T, T),
 }
 
-impl HsriContact {
-    /// The contact of `op` (checked, `Fz > 0`) with `slip = Slip::new(op, tire)`.
-    #[must_use]
-    pub fn new(tire: &TireParams, pressure: Pressure, op: &OperatingPoint, slip: Slip) -> Self {
-        Self::of(tire, pressure, op.fz, op.v, slip)
-    }
-}
-
-impl<T: Scalar> HsriContact<T> {
-    /// The contact at load `fz` (`> 0`) and speed `v` with slip state `slip`, in any
-    /// number type (for `f64` the same as [`HsriContact::new`]).
+impl<'a, T: Scalar, P: TireValues<T>> HsriContact<'a, T, P> {
+    /// The contact at `at` with the pressure distribution `pressure`, in any number type.
     #[inline(always)]
     #[must_use]
-    pub fn of(tire: &impl TireValues<T>, pressure: Pressure, fz: T, v: T, slip: Slip<T>) -> Self {
+    pub fn of(at: Given<'a, T, P>, pressure: Pressure) -> Self {
+        let (tire, fz, slip) = (at.tire, at.fz, *at.slip);
         let limit = pressure.static_adhesion_limit(tire, fz, &slip);
         // eq. (30) at Vs from the slip state (no second evaluation of the trigonometry).
-        let mu = tire_friction(tire, slip.sliding_speed(v));
+        let mu = tire_friction(tire, slip.sliding_speed(at.v));
         let s = transition_limit(pressure, mu, fz, tire, &slip);
         let (c, s_theta) = slip.sliding_direction;
         Self {
+            tire,
+            pressure,
+            fz,
             slip,
             limit,
             transition_limit: s.max(limit.fraction),
             friction: (mu * c, mu * s_theta),
         }
     }
-}
 
-impl<T: Scalar> HsriContact<T> {
+    /// The line load where the transition region starts: the adhesion-limit stress
+    /// `q_a e` ([`adhesion_limit_stress`]).
+    #[inline(always)]
+    #[must_use]
+    pub fn limit_stress(&self) -> (T, T) {
+        adhesion_limit_stress(&self.slip, self.limit)
+    }
+
     /// The three-region contact with the model's `transition` region between the
     /// adhesion region (up to `xi_a`) and the fully developed sliding region (from
     /// `xi_s`, stress `mu qz (cos theta, sin theta)`, eq. 51-52).
     #[inline(always)]
     #[must_use]
     #[allow(clippy::type_complexity)] // the region tuple spells out the three regions
-    pub fn contact<'a, R: RegionValue<T>, P: TireValues<T>>(
+    pub fn contact<R: RegionValue<T>>(
         &self,
-        tire: &'a P,
-        pressure: Pressure,
-        fz: T,
         transition: R,
     ) -> Contact<(Adhesion<'a, T, P>, R, Sliding<'a, T, P>), T> {
-        let s = self.transition_limit;
+        let (tire, pressure, s) = (self.tire, self.pressure, self.transition_limit);
         Contact {
             regions: (
                 Adhesion {
@@ -99,7 +104,7 @@ impl<T: Scalar> HsriContact<T> {
                 },
                 transition,
                 Sliding {
-                    stress: SlidingStress::new(tire, pressure, fz, self.friction),
+                    stress: SlidingStress::new(tire, pressure, self.fz, self.friction),
                     start: s,
                 },
             ),
@@ -172,6 +177,23 @@ pub fn transition_limit<T: Scalar>(
 /// `end` (eq. 61-62, Figure 12), elastic displacements.
 ///
 /// With `h = end - start`, arms `f_1 = 1/2 - start`, `f_2 = 1/2 - end` and
+/// The tread moment of a region with elastic displacements (the module documentation):
+/// `-L^2 arm + L (1/(w kx) - 1/(w ky)) int qx qy dt`, with `arm = int (1/2 - t) qy dt`
+/// and the second term the sum of the `products` of `c = 1/(w kx) - 1/(w ky)`, summed
+/// term by term (see `safe_sum_of_products`).
+#[inline(always)]
+fn elastic_moment<T: Scalar, const K: usize>(
+    tire: &impl TireValues<T>,
+    arm: T,
+    products: impl FnOnce(T) -> [[T; K]; 4],
+) -> T {
+    let l = tire.contact_length();
+    let (kx, ky) = tread_stiffness(tire);
+    let one = T::cst(1.0);
+    let c = one / kx - one / ky;
+    -l * l * arm + T::sum_of_products(products(c))
+}
+
 /// `<f, g> = h (2 f_1 g_1 + f_1 g_2 + f_2 g_1 + 2 f_2 g_2)/6` (the exact integral of a
 /// product of two linear functions):
 ///
@@ -205,21 +227,18 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for LinearTransition<'_, T, P> 
             fx: l * -0.5 * h * (x1 + x2),
             fy: l * -0.5 * h * (y1 + y2),
             mz: if MOMENT {
-                let (kx, ky) = tread_stiffness(self.tire);
                 let half = T::cst(0.5);
                 let arm = linear_product(h, (half - start, half - end), (y1, y2));
-                // L (1/(w kx) - 1/(w ky)) <qx, qy>, term by term (see `safe_sum_of_products`).
-                let one = T::cst(1.0);
-                let c = one / kx - one / ky;
                 // The weights h 2/6, h 1/6, h 1/6, h 2/6 of `<qx, qy>`.
                 let (w2, w1) = (h * 2.0 / 6.0, h / 6.0);
-                let compliance = T::sum_of_products([
-                    [l, c, x1, y1, w2],
-                    [l, c, x1, y2, w1],
-                    [l, c, x2, y1, w1],
-                    [l, c, x2, y2, w2],
-                ]);
-                -l * l * arm + compliance
+                elastic_moment(self.tire, arm, |c| {
+                    [
+                        [l, c, x1, y1, w2],
+                        [l, c, x1, y2, w1],
+                        [l, c, x2, y1, w1],
+                        [l, c, x2, y2, w2],
+                    ]
+                })
             } else {
                 T::cst(0.0)
             },
@@ -308,18 +327,16 @@ impl<T: Scalar, P: TireValues<T>> RegionValue<T> for ParabolicTransition<'_, T, 
             fx: -(fz * mx * p0 + l * dx * w0),
             fy: -(fz * my * p0 + l * dy * w0),
             mz: if MOMENT {
-                let (kx, ky) = tread_stiffness(s.tire);
                 let arm = load * my * (p0 * 0.5 - p1) + dy * (w0 * 0.5 - w1);
-                // L (1/(w kx) - 1/(w ky)) [cross], term by term (see `safe_sum_of_products`).
                 let one = T::cst(1.0);
-                let c = one / kx - one / ky;
-                let compliance = T::sum_of_products([
-                    [l, c, load, load, mx, my, sq],
-                    [one, l, c, load, mx, dy, pw],
-                    [one, l, c, load, my, dx, pw],
-                    [one, one, l, c, dx, dy, w2],
-                ]);
-                -l * l * arm + compliance
+                elastic_moment(s.tire, arm, |c| {
+                    [
+                        [l, c, load, load, mx, my, sq],
+                        [one, l, c, load, mx, dy, pw],
+                        [one, l, c, load, my, dx, pw],
+                        [one, one, l, c, dx, dy, w2],
+                    ]
+                })
             } else {
                 T::cst(0.0)
             },
