@@ -148,31 +148,25 @@ fn domain<const N: usize>(sx: Lanes<N>, alpha: Lanes<N>, fz: Lanes<N>, v: Lanes<
     }))
 }
 
-/// [`TractionMode::from_limits`]'s code lane by lane, as selects (branch-free).
+/// [`TractionMode::from_limits`]'s code lane by lane, as selects (branch-free): its
+/// tests from the last to the first, each lane keeping the mode of the first that holds.
 #[inline(always)]
 fn mode_codes<const N: usize>(a: Lanes<N>, s: Lanes<N>) -> [u8; N] {
     let (zero, one) = (Lanes::splat(0.0), Lanes::splat(1.0));
     let code = |m: TractionMode| Lanes::splat(f64::from(m.code()));
-    let sel = Lanes::select;
+    let sel = |test: LaneMask<N>, m: TractionMode, otherwise: Lanes<N>| {
+        Lanes::select(test, code(m), otherwise)
+    };
     let no_adhesion = sel(
         s.is_le(zero),
-        code(TractionMode::CompleteSliding),
+        TractionMode::CompleteSliding,
         code(TractionMode::TransitionSliding),
     );
-    let adhesion = sel(
-        s.is_le(a),
-        code(TractionMode::AdhesionSliding),
-        sel(
-            s.is_ge(one),
-            code(TractionMode::AdhesionTransition),
-            code(TractionMode::AdhesionTransitionSliding),
-        ),
-    );
-    let c = sel(
-        a.is_ge(one),
-        code(TractionMode::CompleteAdhesion),
-        sel(a.is_le(zero), no_adhesion, adhesion),
-    );
+    let mut c = code(TractionMode::AdhesionTransitionSliding);
+    c = sel(s.is_ge(one), TractionMode::AdhesionTransition, c);
+    c = sel(s.is_le(a), TractionMode::AdhesionSliding, c);
+    c = Lanes::select(a.is_le(zero), no_adhesion, c);
+    c = sel(a.is_ge(one), TractionMode::CompleteAdhesion, c);
     // The codes are small whole numbers: exact conversions.
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     c.0.map(|x| x as u8)

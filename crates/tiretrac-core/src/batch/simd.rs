@@ -50,7 +50,6 @@ use crate::types::error::overflow;
 use crate::types::error::BatchError;
 use crate::types::operating::MAX_MAGNITUDE;
 use crate::types::params::TireParams;
-#[cfg(test)]
 use crate::types::slip::Slip;
 use crate::types::traction::TractionMode;
 
@@ -297,40 +296,29 @@ fn unit4_scaled(x: f64x4, y: f64x4) -> ((f64x4, f64x4), f64x4) {
     )
 }
 
-/// The [`Slip`] state of four points, field by field.
-#[derive(Debug, Clone, Copy)]
-#[allow(missing_docs)]
-// the fields are those of `Slip`, lane by lane
-// The four-lane closed form reads four of the fields; the tests compare all of them with
-// the scalar `Slip` of each lane.
-#[cfg_attr(not(test), allow(dead_code))]
-pub(crate) struct SlipX4 {
-    pub sx: f64x4,
-    pub sy: f64x4,
-    pub sin_alpha: f64x4,
-    pub cos_alpha: f64x4,
-    pub sx_rolling: f64x4,
-    pub sy_rolling: f64x4,
-    pub slip_modulus: f64x4,
-    pub stress_direction: (f64x4, f64x4),
-    pub slip_norm: f64x4,
-    pub sliding_direction: (f64x4, f64x4),
-}
+/// The [`Slip`] state of four points, lane by lane. (The four-lane closed form reads
+/// four of the fields; the tests compare all of them with the scalar `Slip` of each lane.)
+pub(crate) type SlipX4 = Slip<f64x4>;
 
-impl SlipX4 {
+impl Slip<f64x4> {
     /// Slip state of four points `(sx, alpha)` for `tire`, with vectorised
     /// trigonometry ([`sin_cos_half_pi`]).
     #[inline(always)]
     #[must_use]
-    pub fn new(sx: f64x4, alpha: f64x4, tire: &TireParams) -> Self {
+    pub(crate) fn new_x4(sx: f64x4, alpha: f64x4, tire: &TireParams) -> Self {
         let (s, c) = sin_cos_half_pi(alpha);
-        Self::from_trig(sx, s, c, tire)
+        Self::from_trig_x4(sx, s, c, tire)
     }
 
     /// As [`Slip::from_trig`], four lanes.
     #[inline(always)]
     #[must_use]
-    pub fn from_trig(sx: f64x4, sin_alpha: f64x4, cos_alpha: f64x4, tire: &TireParams) -> Self {
+    pub(crate) fn from_trig_x4(
+        sx: f64x4,
+        sin_alpha: f64x4,
+        cos_alpha: f64x4,
+        tire: &TireParams,
+    ) -> Self {
         let sy = sin_alpha / cos_alpha;
         let one = f64x4::ONE;
         let inf = f64x4::splat(f64::INFINITY);
@@ -362,7 +350,7 @@ impl SlipX4 {
     #[cfg(test)]
     #[inline(always)]
     #[must_use]
-    pub fn lane(&self, i: usize) -> Slip {
+    pub(crate) fn lane(&self, i: usize) -> Slip {
         let i = i % LANES;
         let at = |x: f64x4| x.as_array()[i];
         Slip {
@@ -382,7 +370,7 @@ impl SlipX4 {
     /// [`Slip::sliding_speed`], four lanes.
     #[inline(always)]
     #[must_use]
-    pub fn sliding_speed(&self, v: f64x4) -> f64x4 {
+    pub(crate) fn sliding_speed_x4(&self, v: f64x4) -> f64x4 {
         v * self.cos_alpha * self.slip_norm
     }
 }
@@ -494,7 +482,7 @@ fn frozen_uniform_x4<M: PointKernel + ?Sized>(
         alpha,
         fz,
         v,
-        SlipX4::new(sx, alpha, model.point_tire()),
+        SlipX4::new_x4(sx, alpha, model.point_tire()),
     )
 }
 
@@ -512,7 +500,7 @@ fn frozen_uniform_lanes(
     let valid = domain_mask(sx, alpha, fz, v);
     let l = f64x4::splat(tire.contact_length());
     // eq. (30): mu = mu0 (1 - As Vs), held at zero beyond 1/As (friction.rs).
-    let factor = one - f64x4::splat(tire.speed_sensitivity()) * slip.sliding_speed(v);
+    let factor = one - f64x4::splat(tire.speed_sensitivity()) * slip.sliding_speed_x4(v);
     let mu = factor
         .simd_gt(zero)
         .select(f64x4::splat(tire.static_friction()) * factor, zero);
@@ -578,7 +566,6 @@ impl<M: PointKernel> Block for FrozenUniform<'_, M> {
 mod tests {
     use super::*;
     use crate::batch::{Column, InvalidPoint};
-    use crate::types::slip::Slip;
     use crate::types::traction::Traction;
     use crate::{AnyModel, OperatingPoint, TireParams};
     use crate::{Goodyear, HsriNbs1, HsriNbs2, HsriNbs3, Sakai, TractionModel};
@@ -837,7 +824,7 @@ mod tests {
                 let al = [alpha, -alpha, 0.5 * alpha, 0.0];
                 let sc: [(f64, f64); 4] =
                     core::array::from_fn(|k| crate::num::trig::sin_cos(al[k]));
-                let slip = SlipX4::from_trig(
+                let slip = SlipX4::from_trig_x4(
                     f64x4::new(sxs),
                     f64x4::new(core::array::from_fn(|k| sc[k].0)),
                     f64x4::new(core::array::from_fn(|k| sc[k].1)),
