@@ -12,6 +12,8 @@ pub mod registry;
 
 pub use registry::{name_matches, UnknownModel};
 
+use crate::batch::lanes;
+
 /// The model registry: one line per model, in the report's order of presentation.
 ///
 /// `for_each_model!(callback)` expands to `callback! { <the registry lines> }`, and
@@ -86,8 +88,11 @@ macro_rules! dispatch {
 pub(crate) use dispatch;
 
 impl AnyModel {
-    /// [`ClosedForm::evaluate_slices_lanes`](crate::ClosedForm::evaluate_slices_lanes) of
-    /// the model.
+    /// The slice API through the model's lane kernel at width `N` (for measuring lane
+    /// widths), compiled for the caller's target features: the same inputs, outputs,
+    /// policy, errors and bit-identical results as
+    /// [`evaluate_slices`](crate::TractionModel::evaluate_slices), except that without an
+    /// `mz` output no moment is computed.
     ///
     /// # Errors
     /// As [`TractionModel::evaluate_slices`](crate::TractionModel::evaluate_slices).
@@ -98,7 +103,7 @@ impl AnyModel {
         out: &mut crate::batch::Outputs<'_>,
         on_invalid: crate::batch::OnInvalid,
     ) -> Result<crate::batch::BatchSummary, crate::types::error::BatchError> {
-        dispatch!(self, m => m.evaluate_slices_lanes::<N>(inputs, out, on_invalid))
+        dispatch!(self, m => lanes::evaluate_slices_lanes::<_, N>(m, inputs, out, on_invalid))
     }
 }
 

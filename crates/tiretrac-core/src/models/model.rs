@@ -258,24 +258,6 @@ impl<M: ContactModel> ClosedForm<M> {
         self.pieces.contact(self.at(op, slip))
     }
 
-    /// The slice API through the lane kernel at width `N` (for measuring lane widths),
-    /// compiled for the caller's target features: the same inputs, outputs, policy,
-    /// errors and bit-identical results as
-    /// [`evaluate_slices`](TractionModel::evaluate_slices), except that without an `mz`
-    /// output no moment is computed.
-    ///
-    /// # Errors
-    /// As [`evaluate_slices`](TractionModel::evaluate_slices).
-    #[inline(always)]
-    pub fn evaluate_slices_lanes<const N: usize>(
-        &self,
-        inputs: &Inputs<'_>,
-        out: &mut Outputs<'_>,
-        on_invalid: OnInvalid,
-    ) -> Result<BatchSummary, BatchError> {
-        batch::lanes::evaluate_slices_lanes::<Self, N>(self, inputs, out, on_invalid)
-    }
-
     /// The adhesion limit at `op` (checked, `Fz > 0`): `xi_a / L` and the stress there.
     #[must_use]
     pub fn adhesion_limit(&self, op: &OperatingPoint, slip: &Slip) -> AdhesionLimit {
