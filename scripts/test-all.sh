@@ -37,14 +37,25 @@ step "crates: cargo publish --dry-run of the publishable crates (tiretrac-core, 
 # about the working tree's state.
 cargo publish --dry-run --workspace --allow-dirty --quiet
 
-step "simulator examples (release): quarter car stops for every model at 1000 and 3000 N m, single-track step steer"
+step "simulator examples (release): quarter car stops for every model at 1000 and 3000 N m (20 ms steps within 3 % of 1 ms), drives off at 300 N m without an Fx sign change, single-track step steer"
 cargo build --release -p tiretrac-core --examples
+stop_re='^stopped after ([0-9]+\.[0-9]+) m in [0-9]+\.[0-9]+ s$'
 for model in $(cargo run -q --release -p tiretrac-core --example quarter_car -- --list-models); do
   for torque in 1000 3000; do
-    last=$(./target/release/examples/quarter_car --model "$model" --brake-torque "$torque" | tail -n 1)
-    echo "quarter_car $model $torque N m: $last"
-    [[ "$last" =~ ^stopped\ after\ [0-9]+\.[0-9]+\ m\ in\ [0-9]+\.[0-9]+\ s$ ]] || { echo "unexpected last line"; exit 1; }
+    fine=$(./target/release/examples/quarter_car --model "$model" --brake-torque "$torque" | tail -n 1)
+    coarse=$(./target/release/examples/quarter_car --model "$model" --brake-torque "$torque" --dt 0.02 | tail -n 1)
+    echo "quarter_car $model $torque N m: $fine; at dt = 0.02 s: $coarse"
+    [[ "$fine" =~ $stop_re ]] || { echo "unexpected last line"; exit 1; }
+    d_fine=${BASH_REMATCH[1]}
+    [[ "$coarse" =~ $stop_re ]] || { echo "unexpected last line at dt = 0.02 s"; exit 1; }
+    d_coarse=${BASH_REMATCH[1]}
+    awk -v a="$d_fine" -v b="$d_coarse" 'BEGIN { e = (b - a) / a; if (e < 0) e = -e; exit !(e <= 0.03) }' \
+      || { echo "stopping distance at dt = 0.02 s more than 3 % from dt = 0.001 s"; exit 1; }
   done
+  # Exits 1 if Fx changes sign; the last line reports the drive-off.
+  drive=$(./target/release/examples/quarter_car --model "$model" --drive-torque 300 --dt 0.02 | tail -n 2)
+  echo "quarter_car $model drive-off 300 N m at dt = 0.02 s: ${drive//$'\n'/; }"
+  [[ "$drive" =~ Fx\ sign\ changes:\ 0$'\n'reached\ [0-9]+\.[0-9]+\ m/s\ after\ [0-9]+\.[0-9]+\ m\ in\ [0-9]+\.[0-9]+\ s$ ]] || { echo "unexpected drive-off"; exit 1; }
   ./target/release/examples/single_track --model "$model" | tail -n 1
 done
 

@@ -1,7 +1,10 @@
 //! The simulator layer: wheel kinematics, the transient (relaxation-length) wheel,
-//! saturation of slip inputs and the operating-range (load) laws.
+//! saturation of slip inputs, the operating-range (load) laws the wheel that owns its
+//! spin and (feature `derivatives`) the Jacobian of a step.
 
 pub mod load;
 pub mod saturation;
+mod slope;
+pub mod spin;
 pub mod transient;
 pub mod wheel;

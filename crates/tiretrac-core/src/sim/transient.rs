@@ -42,7 +42,7 @@
 use crate::models::model::TractionModel;
 use crate::sim::saturation::Clamped;
 use crate::sim::wheel::{
-    evaluate_wheel_with, BodySlip, Direction, Offsets, WheelMotion, KINEMATICS,
+    evaluate_wheel_with, BodySlip, Direction, Offsets, WheelForces, WheelMotion, KINEMATICS,
 };
 use crate::types::error::{DomainError, Error};
 use crate::types::operating::OperatingPoint;
@@ -369,31 +369,63 @@ impl<M: TractionModel + Sized> Wheel<M> {
     /// [`Error::OutOfDomain`] for a non-finite or negative `dt`, bad `motion`
     /// ([`WheelMotion::check`]), or the model's errors (`fz < 0`, overflow).
     pub fn step(&mut self, dt: f64, motion: &WheelMotion, fz: f64) -> Result<WheelStep, Error> {
-        if !(dt.is_finite() && dt >= 0.0) {
-            return Err(Error::OutOfDomain {
-                model: KINEMATICS,
-                reason: DomainError::Undefined("the time step dt must be finite and >= 0"),
-            });
+        check_step(dt, motion)?;
+        let v_low = self.low_speed.speed;
+        let (advanced, f) = self.with_model(fz, |model, sigma| {
+            let a = self.advance(model.tire(), sigma, dt, motion);
+            let offsets = self.offsets(motion);
+            let f = evaluate_wheel_with(model, a.slip, fz, motion.speed(), motion.vx, v_low, &offsets)?;
+            Ok((a, f))
+        })?;
+        Ok(self.commit(fz, &advanced, &f))
+    }
+
+    /// The wheel's camber in `motion` and the tyre's offsets (ply steer and conicity of
+    /// the operating range), as [`evaluate_wheel_with`] takes them.
+    #[inline(always)]
+    pub(crate) fn offsets(&self, motion: &WheelMotion) -> Offsets {
+        let (ply_steer, conicity) = self.load.offsets();
+        Offsets {
+            camber: motion.camber,
+            ply_steer,
+            conicity,
         }
-        motion.check()?;
-        // The model at this load (the model itself when load dependence is off).
-        let scaled;
-        let (model, sigma) = if self.load.is_off() {
-            (&self.model, self.lengths)
-        } else {
-            scaled = self.model.with_tire(self.load.tire_at_pressure(
-                self.model.tire(),
-                fz,
-                self.pressure,
-            )?);
-            let sigma = match self.relaxation {
-                Relaxation::FromTire => RelaxationLengths::from_tire(scaled.tire()),
-                Relaxation::Given(l) => l,
-            };
-            (&scaled, sigma)
+    }
+
+    /// Call `f` with the model at the load `fz` (the model itself when load dependence
+    /// is off) and its relaxation lengths.
+    #[inline(always)]
+    pub(crate) fn with_model<R>(
+        &self,
+        fz: f64,
+        f: impl FnOnce(&M, RelaxationLengths) -> Result<R, Error>,
+    ) -> Result<R, Error> {
+        if self.load.is_off() {
+            return f(&self.model, self.lengths);
+        }
+        let scaled = self.model.with_tire(self.load.tire_at_pressure(
+            self.model.tire(),
+            fz,
+            self.pressure,
+        )?);
+        let sigma = match self.relaxation {
+            Relaxation::FromTire => RelaxationLengths::from_tire(scaled.tire()),
+            Relaxation::Given(l) => l,
         };
-        let tire = model.tire();
-        let (stiffness_x, stiffness_y) = (tire.braking_stiffness(), tire.cornering_stiffness());
+        f(&scaled, sigma)
+    }
+
+    /// Steps 1-3 of [`step`](Self::step) up to the evaluation: the relaxed transient
+    /// slips for `tire` (the model's at this load) with the lengths `sigma`, clamped, and
+    /// the body slips evaluated (with the low-speed damping slip). Changes nothing.
+    #[inline(always)]
+    pub(crate) fn advance(
+        &self,
+        tire: &TireParams,
+        sigma: RelaxationLengths,
+        dt: f64,
+        motion: &WheelMotion,
+    ) -> Advanced {
         let (sigma_x, sigma_y) = (
             sigma.longitudinal * self.scale.0,
             sigma.lateral * self.scale.1,
@@ -418,35 +450,92 @@ impl<M: TractionModel + Sized> Wheel<M> {
             sx: sx + self.low_speed.damping_slip(motion.vx, vcx),
             sy: sy + self.low_speed.damping_slip(motion.vx, vcy),
         };
-        let (ply_steer, conicity) = self.load.offsets();
-        let offsets = Offsets {
-            camber: motion.camber,
-            ply_steer,
-            conicity,
-        };
-        let f = evaluate_wheel_with(model, slip, fz, motion.speed(), motion.vx, v_low, &offsets)?;
+        Advanced {
+            state: TransientSlip { sx, sy },
+            per_rho: (sx_per_rho, sy_per_rho),
+            sigma: (sigma_x, sigma_y),
+            clamped,
+            slip,
+            stiffness: (tire.braking_stiffness(), tire.cornering_stiffness()),
+        }
+    }
+
+    /// Store the state `advanced` after an evaluation `f` at its slips, and the step's
+    /// result.
+    #[inline(always)]
+    pub(crate) fn commit(&mut self, fz: f64, advanced: &Advanced, f: &WheelForces) -> WheelStep {
         if fz == 0.0 {
             self.state = TransientSlip::default();
             self.deflection = (0.0, 0.0);
             self.scale = (1.0, 1.0);
         } else {
-            self.state = TransientSlip { sx, sy };
-            self.deflection = (sx / sx_per_rho, sy / sy_per_rho);
+            let (sx, sy) = (advanced.state.sx, advanced.state.sy);
+            self.state = advanced.state;
+            self.deflection = (sx / advanced.per_rho.0, sy / advanced.per_rho.1);
             self.scale = (
-                secant_scale(f.traction.fx, stiffness_x, slip.sx),
-                secant_scale(f.traction.fy, stiffness_y, slip.sy),
+                secant_scale(f.traction.fx, advanced.stiffness.0, advanced.slip.sx),
+                secant_scale(f.traction.fy, advanced.stiffness.1, advanced.slip.sy),
             );
         }
+        let mut clamped = advanced.clamped;
         clamped.sx |= f.clamped.sx;
         clamped.alpha |= f.clamped.alpha;
-        Ok(WheelStep {
+        WheelStep {
             traction: f.traction,
             op: f.op,
             direction: f.direction,
             clamped,
             state: self.state,
-        })
+        }
     }
+
+    /// The deflections `(rho_x, rho_y)` the next step starts from \[length\].
+    pub(crate) const fn deflection(&self) -> (f64, f64) {
+        self.deflection
+    }
+
+    /// The relaxation lengths of the model's own tire (before the secant scaling).
+    #[cfg(feature = "derivatives")]
+    pub(crate) const fn lengths(&self) -> RelaxationLengths {
+        self.lengths
+    }
+
+    /// The low-speed treatment.
+    pub const fn low_speed(&self) -> &LowSpeed {
+        &self.low_speed
+    }
+}
+
+/// The checks of [`Wheel::step`]'s inputs other than the load.
+///
+/// # Errors
+/// [`Error::OutOfDomain`] for a non-finite or negative `dt` or bad `motion`.
+#[inline]
+pub(crate) fn check_step(dt: f64, motion: &WheelMotion) -> Result<(), Error> {
+    if !(dt.is_finite() && dt >= 0.0) {
+        return Err(Error::OutOfDomain {
+            model: KINEMATICS,
+            reason: DomainError::Undefined("the time step dt must be finite and >= 0"),
+        });
+    }
+    motion.check()
+}
+
+/// The transient slips of one step before the evaluation ([`Wheel::advance`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Advanced {
+    /// The relaxed transient slips, clamped within lock.
+    pub(crate) state: TransientSlip,
+    /// `1 / sigma_eff` of both directions: the slip per unit deflection.
+    pub(crate) per_rho: (f64, f64),
+    /// The effective (secant-scaled) relaxation lengths of the step.
+    pub(crate) sigma: (f64, f64),
+    /// Whether the state was held within lock.
+    pub(crate) clamped: Clamped,
+    /// The body slips evaluated: the state plus the low-speed damping slip.
+    pub(crate) slip: BodySlip,
+    /// `(Cs, Calpha)` of the tire at this load.
+    pub(crate) stiffness: (f64, f64),
 }
 
 /// `|F| / (C |s|)` clamped to `[MIN_RELAXATION_SCALE, 1]`; 1 at `s = 0`.
