@@ -92,9 +92,8 @@ fn run() -> Result<(), String> {
     let (name, manoeuvre, dt) = args()?;
     let model = AnyModel::from_name(&name, TireParams::fr70_14_si())
         .ok_or_else(|| format!("unknown model {name:?}\n{}", usage()))?;
-    // Low-speed band 0.5 m/s, damping gain 0.2: enough to damp the car on the tyre
-    // spring at rest for steps up to 20 ms (docs/derivations/08-simulator.md).
-    let low_speed = LowSpeed::new(0.5, 0.2).map_err(|e| e.to_string())?;
+    // Low-speed band 0.5 m/s, damping gain 0.05 (docs/derivations/08-simulator.md).
+    let low_speed = LowSpeed::new(0.5, 0.05).map_err(|e| e.to_string())?;
     let wheel = Wheel::new(model, Relaxation::FromTire, low_speed);
     let fz = MASS * G;
     let (v0, what) = match manoeuvre {

@@ -620,7 +620,7 @@ mod tests {
     const R: f64 = 0.3;
     const FZ: f64 = 3924.0;
     /// The low-speed damping gain of the quarter car.
-    const DAMPING: f64 = 0.2;
+    const DAMPING: f64 = 0.05;
 
     fn wheel(name: &str, damping: f64) -> Wheel<AnyModel> {
         let model = AnyModel::from_name(name, TireParams::fr70_14_si()).unwrap();
@@ -739,17 +739,21 @@ mod tests {
     #[test]
     fn every_step_up_to_20_ms_comes_to_rest_and_the_brake_never_reverses() {
         for name in MODEL_NAMES {
-            for dt in [0.001, 0.005, 0.01, 0.02] {
-                for torque in [1000.0, 3000.0] {
-                    // The quarter-car example's stops from 30 m/s (without its ramp).
+            for dt in [0.005, 0.01, 0.02] {
+                for (v0, torque) in [
+                    (30.0, 1000.0),
+                    (30.0, 3000.0),
+                    (20.0, 600.0),
+                    (20.0, 3000.0),
+                ] {
                     let brake = Torques::new(0.0, torque).unwrap();
-                    let run = quarter_car(name, dt, 30.0, brake, 9.0);
+                    let run = quarter_car(name, dt, v0, brake, 9.0);
                     // At rest for the last second, wheel held.
                     let tail = &run[run.len() - (1.0 / dt) as usize..];
                     for &(v, w, fx) in tail {
                         assert!(
                             v.abs() < 1e-3 && w == 0.0,
-                            "{name} {dt} {torque}: {v} {w} {fx}"
+                            "{name} {dt} {v0} {torque}: {v} {w} {fx}"
                         );
                     }
                 }

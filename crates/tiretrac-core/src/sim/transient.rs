@@ -426,11 +426,23 @@ impl<M: TractionModel + Sized> Wheel<M> {
         dt: f64,
         motion: &WheelMotion,
     ) -> Advanced {
-        let (sigma_x, sigma_y) = (
-            sigma.longitudinal * self.scale.0,
-            sigma.lateral * self.scale.1,
-        );
         let (vcx, vcy) = motion.slip_velocity();
+        // Loading (the slip velocity drives the deflection further): the secant-scaled
+        // length; unloading (it drives the deflection back): the elastic one, so that
+        // the force falls with the deflection at once (elasto-plastic contact; with the
+        // scaled length the force would stay saturated until the deflection is nearly
+        // gone and the tyre would return twice the energy it stored).
+        let scaled = |length: f64, scale: f64, rho: f64, vc: f64| {
+            if rho * vc < 0.0 {
+                length
+            } else {
+                length * scale
+            }
+        };
+        let (sigma_x, sigma_y) = (
+            scaled(sigma.longitudinal, self.scale.0, self.deflection.0, vcx),
+            scaled(sigma.lateral, self.scale.1, self.deflection.1, vcy),
+        );
         let speed_x = motion.vx.abs();
         // The deflection carries over between steps; the slip it stands for is
         // `rho / sigma_eff` with this step's scaled length.
