@@ -17,7 +17,7 @@
 //! # Method
 //! Forward-mode automatic differentiation: the model kernel (the contact model's forces, the same
 //! code the evaluation runs with `f64`) is run once with dual numbers
-//! (`num_dual::DualSVec64<N>`), each input and parameter seeded with its own unit
+//! (the fixed-size [`Dual<N>`](crate::num::dual::Dual)), each input and parameter seeded with its own unit
 //! derivative. The derivatives are exact up to rounding (no step size, no truncation
 //! error). The returned [`Traction`] is the plain `f64` evaluation's, bit for bit.
 //!
@@ -61,12 +61,10 @@
 
 use core::ops::Index;
 
-use nalgebra::SVector;
-use num_dual::DualSVec64;
-
 use crate::contact::model::{ContactModel, Forces, Given, Kernel};
 use crate::models::model::{ClosedForm, TractionModel};
 use crate::models::AnyModel;
+use crate::num::dual::Dual;
 use crate::types::error::{DomainError, Error};
 use crate::types::operating::OperatingPoint;
 pub use crate::types::params::Param;
@@ -251,17 +249,14 @@ const NI: usize = 4;
 const NA: usize = NI + 9;
 
 /// `x` with the unit derivative `k` (none for `None`).
-fn seeded<const N: usize>(x: f64, k: Option<usize>) -> DualSVec64<N> {
-    let d = DualSVec64::from_re(x);
-    match k {
-        Some(k) => d.derivative(k),
-        None => d,
-    }
+#[inline(always)]
+fn seeded<const N: usize>(x: f64, k: Option<usize>) -> Dual<N> {
+    Dual::seeded(x, k)
 }
 
 /// The tire of `model` in dual numbers, parameter `p` seeded at `offset + p.index()` (no
 /// parameter seeded for `offset = None`).
-fn dual_tire<const N: usize>(data: &TireData, offset: Option<usize>) -> TireData<DualSVec64<N>> {
+fn dual_tire<const N: usize>(data: &TireData, offset: Option<usize>) -> TireData<Dual<N>> {
     let s = |p: Param| seeded(p.get(data), offset.map(|o| o + p.index()));
     TireData {
         contact_length: s(Param::ContactLength),
@@ -280,9 +275,9 @@ fn dual_tire<const N: usize>(data: &TireData, offset: Option<usize>) -> TireData
 fn run<M: Kernel + TractionModel + ?Sized, const N: usize>(
     model: &M,
     op: &OperatingPoint,
-    tire: &TireData<DualSVec64<N>>,
+    tire: &TireData<Dual<N>>,
     seeds: [Option<usize>; NI],
-) -> Forces<SVector<f64, N>> {
+) -> Forces<[f64; N]> {
     let sx = seeded(op.sx, seeds[0]);
     let alpha = seeded(op.alpha, seeds[1]);
     let fz = seeded(op.fz, seeds[2]);
@@ -294,7 +289,7 @@ fn run<M: Kernel + TractionModel + ?Sized, const N: usize>(
         fz,
         v,
     });
-    let g = |x: DualSVec64<N>| x.eps.0.unwrap_or_else(SVector::zeros);
+    let g = |x: Dual<N>| x.d;
     Forces {
         fx: g(f.fx),
         fy: g(f.fy),
@@ -311,7 +306,7 @@ fn gradients<M: Kernel + TractionModel + ?Sized, const N: usize>(
     model: &M,
     op: &OperatingPoint,
     params: bool,
-) -> Result<Forces<SVector<f64, N>>, Error> {
+) -> Result<Forces<[f64; N]>, Error> {
     op.check(model.name())?;
     let data = model.tire().data();
     let tire = dual_tire::<N>(data, params.then_some(NI));
@@ -358,7 +353,7 @@ fn gradients<M: Kernel + TractionModel + ?Sized, const N: usize>(
             }
         }
     }
-    let finite = |g: &SVector<f64, N>| g.iter().all(|x| x.is_finite());
+    let finite = |g: &[f64; N]| g.iter().all(|x| x.is_finite());
     if finite(&f.fx) && finite(&f.fy) && f.mz.as_ref().is_none_or(finite) {
         Ok(f)
     } else {
@@ -369,7 +364,7 @@ fn gradients<M: Kernel + TractionModel + ?Sized, const N: usize>(
     }
 }
 
-fn input_gradient<const N: usize>(g: &SVector<f64, N>) -> InputGradient {
+fn input_gradient<const N: usize>(g: &[f64; N]) -> InputGradient {
     InputGradient {
         sx: g[0],
         alpha: g[1],
@@ -380,7 +375,7 @@ fn input_gradient<const N: usize>(g: &SVector<f64, N>) -> InputGradient {
 
 impl InputJacobian {
     /// The input part (`0..NI`) of the gradients `f`.
-    fn of<const N: usize>(f: &Forces<SVector<f64, N>>) -> Self {
+    fn of<const N: usize>(f: &Forces<[f64; N]>) -> Self {
         Self {
             fx: input_gradient(&f.fx),
             fy: input_gradient(&f.fy),
@@ -389,7 +384,7 @@ impl InputJacobian {
     }
 }
 
-fn param_gradient<const N: usize>(g: &SVector<f64, N>) -> ParamGradient {
+fn param_gradient<const N: usize>(g: &[f64; N]) -> ParamGradient {
     let mut p = [0.0; 9];
     for (k, x) in p.iter_mut().enumerate() {
         *x = g[NI + k];

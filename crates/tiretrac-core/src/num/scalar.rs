@@ -6,7 +6,7 @@
 //! where every operation is the plain floating-point one (the generic code compiles to
 //! exactly the non-generic code: same operations, same order, same results). With the
 //! `derivatives` feature they are also instantiated with forward-mode dual numbers
-//! (`num_dual::DualSVec64<N>`), which carry the exact first derivatives with respect to
+//! ([`Dual<N>`](crate::num::dual::Dual)), which carry the exact first derivatives with respect to
 //! up to `N` seeded inputs and parameters alongside the value
 //! (the `derivatives` module). The data-parallel batch kernels instantiate them with
 //! [`Lanes<N>`](crate::num::lanes::Lanes), `N` operating points at once.
@@ -30,8 +30,8 @@ use core::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
 /// A real number, a real number carrying derivatives, or several independent real
 /// numbers, as the model kernels compute with it. Implemented for `f64` (the evaluation
-/// path), [`Lanes<N>`](crate::num::lanes::Lanes) (`N` points at once) and, with the
-/// `derivatives` feature, for `num_dual::DualSVec64<N>`.
+/// path), [`Lanes<N>`](crate::num::lanes::Lanes) (`N` points at once) and
+/// [`Dual<N>`](crate::num::dual::Dual) (exact derivatives).
 ///
 /// The arithmetic operators and the methods are the plain IEEE operations for `f64` (lane
 /// by lane for lanes); the few helpers where the `f64` path uses a hand-written fast or
@@ -284,125 +284,5 @@ impl Scalar for f64 {
     #[inline(always)]
     fn sum_of_products<const K: usize, const N: usize>(rows: [[Self; K]; N]) -> Self {
         crate::num::products::safe_sum_of_products(rows)
-    }
-}
-
-#[cfg(feature = "derivatives")]
-mod dual {
-    use super::{Scalar, Select};
-    use nalgebra::SVector;
-    use num_dual::{Derivative, DualNum, DualSVec64};
-
-    impl<const N: usize> Scalar for DualSVec64<N> {
-        type Mask = bool;
-
-        #[inline(always)]
-        fn all(mask: bool) -> bool {
-            mask
-        }
-        #[inline(always)]
-        fn any(mask: bool) -> bool {
-            mask
-        }
-
-        #[inline(always)]
-        fn cst(x: f64) -> Self {
-            DualSVec64::from_re(x)
-        }
-        #[inline(always)]
-        fn is_lt(self, other: Self) -> bool {
-            self.re < other.re
-        }
-        #[inline(always)]
-        fn is_le(self, other: Self) -> bool {
-            self.re <= other.re
-        }
-        #[inline(always)]
-        fn is_gt(self, other: Self) -> bool {
-            self.re > other.re
-        }
-        #[inline(always)]
-        fn is_ge(self, other: Self) -> bool {
-            self.re >= other.re
-        }
-        #[inline(always)]
-        fn is_eq(self, other: Self) -> bool {
-            self.re == other.re
-        }
-        bool_mask_methods!();
-        #[inline(always)]
-        fn sqrt(self) -> Self {
-            DualNum::sqrt(&self)
-        }
-        #[inline(always)]
-        fn max(self, other: Self) -> Self {
-            if self.re >= other.re {
-                self
-            } else {
-                other
-            }
-        }
-        #[inline(always)]
-        fn clamp(self, lo: f64, hi: f64) -> Self {
-            if self.re < lo {
-                Self::cst(lo)
-            } else if self.re > hi {
-                Self::cst(hi)
-            } else {
-                self
-            }
-        }
-        #[inline(always)]
-        fn sin_cos(self) -> (Self, Self) {
-            // The real parts of the evaluation path, the derivatives by the chain rule.
-            let (s, c) = crate::num::trig::sin_cos(self.re);
-            (
-                DualSVec64::new(s, self.eps * c),
-                DualSVec64::new(c, self.eps * -s),
-            )
-        }
-        #[inline(always)]
-        fn unit(x: Self, y: Self) -> ((Self, Self), Self) {
-            // The real parts of the evaluation path; the derivatives of h = |(x, y)| and
-            // e = (x, y)/h by the chain rule: dh = e . d(x, y), de = (d(x, y) - e dh)/h.
-            let ((ex, ey), h) = crate::num::trig::unit(x.re, y.re);
-            if h > 0.0 {
-                let dh = x.eps * ex + y.eps * ey;
-                let inv = 1.0 / h;
-                return (
-                    (
-                        DualSVec64::new(ex, (x.eps - dh * ex) * inv),
-                        DualSVec64::new(ey, (y.eps - dh * ey) * inv),
-                    ),
-                    DualSVec64::new(h, dh),
-                );
-            }
-            // Zero vector: the direction in which it leaves zero (see the trait).
-            let (dx, dy) = (eps(&x), eps(&y));
-            let mut best = (0.0, 0.0, 0.0);
-            for k in 0..N {
-                let n2 = dx[k] * dx[k] + dy[k] * dy[k];
-                if n2 > best.2 {
-                    best = (dx[k], dy[k], n2);
-                }
-            }
-            let z = Self::cst(0.0);
-            if best.2 <= 0.0 || !best.2.is_finite() {
-                return ((z, z), z);
-            }
-            let n = best.2.sqrt();
-            let (ex, ey) = (best.0 / n, best.1 / n);
-            let h = DualSVec64::new(0.0, Derivative::some(dx * ex + dy * ey));
-            ((Self::cst(ex), Self::cst(ey)), h)
-        }
-        #[inline(always)]
-        fn product<const K: usize>(factors: [Self; K]) -> Self {
-            factors.iter().fold(Self::cst(1.0), |p, &f| p * f)
-        }
-    }
-
-    /// The derivative part as a vector (zero when absent).
-    fn eps<const N: usize>(x: &DualSVec64<N>) -> SVector<f64, N> {
-        x.eps.0.unwrap_or_else(SVector::zeros)
     }
 }
