@@ -1,5 +1,5 @@
 //! The simulator layer of the core in Python: `Wheel` (transient slip, low speed, stepped
-//! by a time loop), `WheelStep`, the steady wheel kinematics, the saturating evaluation,
+//! by a time loop), `SpinWheel` (a wheel that owns its spin), `WheelStep`, the steady wheel kinematics, the saturating evaluation,
 //! relaxation lengths from the tire and load dependence. Every function calls the core
 //! (`tiretrac_core::{wheel, transient, saturation, load}`); nothing is re-implemented.
 
@@ -7,8 +7,9 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use tiretrac_core::{
     sim::load::LoadPoint, sim::load::LoadScaling, sim::load::LoadTable,
-    sim::saturation::evaluate_saturating, sim::transient::LowSpeed, sim::transient::Relaxation,
-    sim::transient::RelaxationLengths, sim::wheel::Direction, types::range::OperatingRange,
+    sim::saturation::evaluate_saturating, sim::spin::SpinWheel, sim::spin::Torques,
+    sim::transient::LowSpeed, sim::transient::Relaxation, sim::transient::RelaxationLengths,
+    sim::transient::WheelStep, sim::wheel::Direction, types::range::OperatingRange, AnyModel,
     OperatingPoint, TireParams, Wheel, WheelMotion,
 };
 
@@ -110,6 +111,25 @@ impl PyWheelStep {
     }
 }
 
+impl PyWheelStep {
+    /// The Python form of a core wheel step.
+    fn new(py: Python<'_>, s: &WheelStep) -> PyResult<Self> {
+        Ok(PyWheelStep {
+            traction: Py::new(py, PyTraction::from_core(&s.op, &s.traction))?,
+            fx: s.traction.fx,
+            fy: s.traction.fy,
+            mz: s.traction.mz,
+            sx: s.op.sx,
+            alpha: s.op.alpha,
+            reversed: s.direction == Direction::Reverse,
+            clamped_sx: s.clamped.sx,
+            clamped_alpha: s.clamped.alpha,
+            transient_sx: s.state.sx,
+            transient_sy: s.state.sy,
+        })
+    }
+}
+
 /// A wheel with transient slip for a time-stepping simulator (the core's ``Wheel``).
 ///
 /// ``model``: any model object; ``low_speed`` [length/time]: the low-speed band
@@ -167,19 +187,7 @@ impl PyWheel {
     ) -> PyResult<PyWheelStep> {
         let motion = WheelMotion::new(vx, vy, omega, rolling_radius);
         let s = core(self.wheel.step(dt, &motion, fz))?;
-        Ok(PyWheelStep {
-            traction: Py::new(py, PyTraction::from_core(&s.op, &s.traction))?,
-            fx: s.traction.fx,
-            fy: s.traction.fy,
-            mz: s.traction.mz,
-            sx: s.op.sx,
-            alpha: s.op.alpha,
-            reversed: s.direction == Direction::Reverse,
-            clamped_sx: s.clamped.sx,
-            clamped_alpha: s.clamped.alpha,
-            transient_sx: s.state.sx,
-            transient_sy: s.state.sy,
-        })
+        PyWheelStep::new(py, &s)
     }
 
     /// The transient slips ``(sx', sy')``.
@@ -193,6 +201,102 @@ impl PyWheel {
     fn set_state(&mut self, sx: f64, sy: f64) {
         self.wheel
             .set_state(tiretrac_core::sim::transient::TransientSlip { sx, sy });
+    }
+}
+
+/// A wheel that owns its spin (the core's ``SpinWheel``): each :meth:`step` advances
+/// the spin rate with the transient slip, backward Euler in the spin with the exact
+/// slope, the brake Coulomb friction with stiction (holds the wheel at rest, never
+/// reverses it). Stable for every ``dt``.
+///
+/// ``model``: a closed-form model (not a contact-patch model); ``inertia`` [mass x
+/// length^2]; ``rolling_radius`` [length]; ``omega`` [rad/time]: the spin to start
+/// from; the other keywords as :class:`Wheel`. Raises ``ValueError`` for invalid
+/// parameters.
+#[pyclass(name = "SpinWheel", module = "tiretrac")]
+pub struct PySpinWheel {
+    wheel: SpinWheel<AnyModel>,
+}
+
+#[pymethods]
+impl PySpinWheel {
+    #[new]
+    #[pyo3(signature = (
+        model, *, inertia, rolling_radius, omega = 0.0, low_speed = 0.5,
+        low_speed_damping = 0.05, relaxation_lengths = None, load_scaling = None,
+        load_table = None
+    ))]
+    // The Python signature: keywords, as `Wheel`'s plus the spin's.
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        model: PyRef<'_, PyModel>,
+        inertia: f64,
+        rolling_radius: f64,
+        omega: f64,
+        low_speed: f64,
+        low_speed_damping: f64,
+        relaxation_lengths: Option<(f64, f64)>,
+        load_scaling: Option<(f64, f64, f64, f64)>,
+        load_table: Option<Vec<(f64, f64, f64, f64)>>,
+    ) -> PyResult<Self> {
+        let crate::engine::Kernel::Closed(closed) = *model.core() else {
+            return Err(PyValueError::new_err(
+                "SpinWheel needs a closed-form model (its slope comes from the model kernel)",
+            ));
+        };
+        let load = load_dependence(load_scaling, load_table)?;
+        let relaxation = match relaxation_lengths {
+            None => Relaxation::FromTire,
+            Some((x, y)) => Relaxation::Given(core(RelaxationLengths::new(x, y))?),
+        };
+        let low_speed = core(LowSpeed::new(low_speed, low_speed_damping))?;
+        let wheel = Wheel::new(closed, relaxation, low_speed).with_load(load);
+        Ok(Self {
+            wheel: core(SpinWheel::new(wheel, inertia, rolling_radius, omega))?,
+        })
+    }
+
+    /// Advance the spin and the transient slip over ``dt`` [time] with the wheel-centre
+    /// velocity ``vx``, ``vy`` [length/time], the load ``fz``, the drive torque and the
+    /// brake's torque capacity (``>= 0``) held. Returns ``(step, omega, brake_torque,
+    /// held, dfx_dvx)``: the :class:`WheelStep` (forces that turned the wheel), the spin
+    /// after the step, the brake torque exerted (positive against forward spin), whether
+    /// the brake held the wheel at rest, and ``dFx/dvx`` of the step with the spin
+    /// solved. The state changes only when the step succeeds; errors raise
+    /// ``ValueError``.
+    #[pyo3(signature = (dt, vx, vy, fz, *, drive_torque = 0.0, brake_torque = 0.0))]
+    fn step(
+        &mut self,
+        py: Python<'_>,
+        dt: f64,
+        vx: f64,
+        vy: f64,
+        fz: f64,
+        drive_torque: f64,
+        brake_torque: f64,
+    ) -> PyResult<(PyWheelStep, f64, f64, bool, f64)> {
+        let torques = core(Torques::new(drive_torque, brake_torque))?;
+        let s = core(self.wheel.step(dt, vx, vy, fz, torques))?;
+        Ok((
+            PyWheelStep::new(py, &s.step)?,
+            s.omega,
+            s.brake_torque,
+            s.held,
+            s.dfx_dvx,
+        ))
+    }
+
+    /// The spin rate [rad/time].
+    #[getter]
+    fn omega(&self) -> f64 {
+        self.wheel.omega()
+    }
+
+    /// The transient slips ``(sx', sy')``.
+    #[getter]
+    fn state(&self) -> (f64, f64) {
+        let s = self.wheel.wheel().state();
+        (s.sx, s.sy)
     }
 }
 
@@ -287,6 +391,7 @@ fn fr70_14_load_table(si: bool) -> Vec<(f64, f64, f64, f64)> {
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyWheel>()?;
     m.add_class::<PyWheelStep>()?;
+    m.add_class::<PySpinWheel>()?;
     m.add_function(wrap_pyfunction!(wheel_operating_point, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_saturating_point, m)?)?;
     m.add_function(wrap_pyfunction!(relaxation_lengths, m)?)?;

@@ -164,3 +164,52 @@ def test_python_examples_draw_their_plots(name, args, tmp_path, monkeypatch, cap
     assert out.stat().st_size > 10_000
     printed = capsys.readouterr().out
     assert all(model in printed for model in tt.MODEL_NAMES)
+
+
+def _quarter_car_stop(name: str, dt: float, torque: float) -> tuple[float, float, float]:
+    """Distance to rest of a 400 kg quarter car braking from 30 m/s, and the largest |v|
+    and spin over the last second of 3 s after the stop."""
+    spin = sim.SpinWheel(
+        tt.MODELS[name](SI),
+        inertia=1.2,
+        rolling_radius=0.3,
+        omega=100.0,
+    )
+    v, x, t, stop = 30.0, 0.0, 0.0, None
+    late_v, late_w = 0.0, 0.0
+    while t < 12.0:
+        step, omega, _, _, _ = spin.step(dt, v, 0.0, 3924.0, brake_torque=torque)
+        v += dt * step.fx / 400.0
+        x += dt * v
+        t += dt
+        if stop is None and v <= 0.0:
+            stop = (x, t)
+        if stop is not None and t > stop[1] + 2.0:
+            late_v, late_w = max(late_v, abs(v)), max(late_w, abs(omega))
+        if stop is not None and t > stop[1] + 3.0:
+            break
+    assert stop is not None, name
+    return stop[0], late_v, late_w
+
+
+@pytest.mark.parametrize("name", tt.MODEL_NAMES)
+def test_spin_wheel_stops_at_20_ms_steps_as_at_1_ms(name: str) -> None:
+    fine, _, _ = _quarter_car_stop(name, 1e-3, 3000.0)
+    coarse, late_v, late_w = _quarter_car_stop(name, 0.02, 3000.0)
+    assert abs(coarse - fine) <= 0.03 * fine
+    assert late_v < 1e-3 and late_w == 0.0
+
+
+def test_spin_wheel_brake_holds_and_inputs_are_checked() -> None:
+    spin = sim.SpinWheel(
+        tt.HsriNbs1(SI), inertia=1.2, rolling_radius=0.3
+    )
+    for _ in range(50):
+        step, omega, brake, held, _ = spin.step(
+            0.02, 0.0, 0.0, 3924.0, drive_torque=300.0, brake_torque=400.0
+        )
+        assert held and omega == 0.0 and brake == pytest.approx(300.0, rel=1e-9)
+    with pytest.raises(ValueError):
+        spin.step(0.02, 0.0, 0.0, 3924.0, brake_torque=-1.0)
+    with pytest.raises(ValueError):
+        sim.SpinWheel(tt.HsriNbs1(SI), inertia=0.0, rolling_radius=0.3)

@@ -867,6 +867,56 @@ class Wheel:
     def set_state(self, sx: float, sy: float) -> None:
         """Set the transient slips (e.g. to the steady state of the initial motion)."""
 
+class SpinWheel:
+    """A wheel that owns its spin (the core's ``SpinWheel``): each :meth:`step` advances
+    the spin rate with the transient slip, backward Euler in the spin with the exact
+    slope, the brake Coulomb friction with stiction (holds the wheel at rest, never
+    reverses it). Stable for every ``dt``.
+
+    ``model``: a closed-form model (not a contact-patch model); ``inertia`` [mass x
+    length^2]; ``rolling_radius`` [length]; ``omega`` [rad/time]: the spin to start
+    from; the other keywords as :class:`Wheel`. Raises ``ValueError`` for invalid
+    parameters.
+    """
+
+    def __new__(
+        cls,
+        model: Model,
+        *,
+        inertia: float,
+        rolling_radius: float,
+        omega: float = 0.0,
+        low_speed: float = 0.5,
+        low_speed_damping: float = 0.05,
+        relaxation_lengths: tuple[float, float] | None = None,
+        load_scaling: tuple[float, float, float, float] | None = None,
+        load_table: list[tuple[float, float, float, float]] | None = None,
+    ) -> Self: ...
+    def step(
+        self,
+        dt: float,
+        vx: float,
+        vy: float,
+        fz: float,
+        *,
+        drive_torque: float = 0.0,
+        brake_torque: float = 0.0,
+    ) -> tuple[WheelStep, float, float, bool, float]:
+        """Advance the spin and the transient slip over ``dt`` [time] with the wheel-centre
+        velocity ``vx``, ``vy`` [length/time], the load ``fz``, the drive torque and the
+        brake's torque capacity (``>= 0``) held. Returns ``(step, omega, brake_torque,
+        held, dfx_dvx)``: the :class:`WheelStep` (forces that turned the wheel), the spin
+        after the step, the brake torque exerted (positive against forward spin), whether
+        the brake held the wheel at rest, and ``dFx/dvx`` of the step with the spin
+        solved. The state changes only when the step succeeds; errors raise
+        ``ValueError``."""
+    @property
+    def omega(self) -> float:
+        """The spin rate [rad/time]."""
+    @property
+    def state(self) -> tuple[float, float]:
+        """The transient slips ``(sx', sy')``."""
+
 def wheel_operating_point(
     vx: float, vy: float, omega: float, rolling_radius: float, fz: float, min_speed: float
 ) -> tuple[float, float, float, float, bool]:
