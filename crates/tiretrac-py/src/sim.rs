@@ -265,6 +265,8 @@ impl PySpinWheel {
     /// solved. The state changes only when the step succeeds; errors raise
     /// ``ValueError``.
     #[pyo3(signature = (dt, vx, vy, fz, *, drive_torque = 0.0, brake_torque = 0.0))]
+    // The Python signature: the inputs and the torques as keywords, not a struct.
+    #[allow(clippy::too_many_arguments)]
     fn step(
         &mut self,
         py: Python<'_>,
