@@ -10,7 +10,7 @@ use tiretrac_core::{
     sim::saturation::evaluate_saturating, sim::spin::SpinWheel, sim::spin::Torques,
     sim::transient::LowSpeed, sim::transient::Relaxation, sim::transient::RelaxationLengths,
     sim::transient::WheelStep, sim::wheel::Direction, types::range::OperatingRange, AnyModel,
-    OperatingPoint, TireParams, Wheel, WheelMotion,
+    OperatingPoint, TireParams, TractionModel, Wheel, WheelMotion,
 };
 
 use crate::error::CoreError;
@@ -48,6 +48,24 @@ fn load_dependence(
             "give load_scaling or load_table, not both",
         )),
     }
+}
+
+/// The core's wheel for `model` from the keywords of `Wheel` and `SpinWheel`.
+fn wheel<M: TractionModel>(
+    model: M,
+    low_speed: f64,
+    low_speed_damping: f64,
+    relaxation_lengths: Option<(f64, f64)>,
+    load_scaling: Option<(f64, f64, f64, f64)>,
+    load_table: Option<Vec<(f64, f64, f64, f64)>>,
+) -> PyResult<Wheel<M>> {
+    let load = load_dependence(load_scaling, load_table)?;
+    let relaxation = match relaxation_lengths {
+        None => Relaxation::FromTire,
+        Some((x, y)) => Relaxation::Given(core(RelaxationLengths::new(x, y))?),
+    };
+    let low_speed = core(LowSpeed::new(low_speed, low_speed_damping))?;
+    Ok(Wheel::new(model, relaxation, low_speed).with_load(load))
 }
 
 /// The result of one :meth:`Wheel.step`: wheel-frame forces and what was evaluated.
@@ -156,14 +174,15 @@ impl PyWheel {
         load_scaling: Option<(f64, f64, f64, f64)>,
         load_table: Option<Vec<(f64, f64, f64, f64)>>,
     ) -> PyResult<Self> {
-        let load = load_dependence(load_scaling, load_table)?;
-        let relaxation = match relaxation_lengths {
-            None => Relaxation::FromTire,
-            Some((x, y)) => Relaxation::Given(core(RelaxationLengths::new(x, y))?),
-        };
-        let low_speed = core(LowSpeed::new(low_speed, low_speed_damping))?;
         Ok(Self {
-            wheel: Wheel::new(model.core().clone(), relaxation, low_speed).with_load(load),
+            wheel: wheel(
+                model.core().clone(),
+                low_speed,
+                low_speed_damping,
+                relaxation_lengths,
+                load_scaling,
+                load_table,
+            )?,
         })
     }
 
@@ -244,13 +263,14 @@ impl PySpinWheel {
                 "SpinWheel needs a closed-form model (its slope comes from the model kernel)",
             ));
         };
-        let load = load_dependence(load_scaling, load_table)?;
-        let relaxation = match relaxation_lengths {
-            None => Relaxation::FromTire,
-            Some((x, y)) => Relaxation::Given(core(RelaxationLengths::new(x, y))?),
-        };
-        let low_speed = core(LowSpeed::new(low_speed, low_speed_damping))?;
-        let wheel = Wheel::new(closed, relaxation, low_speed).with_load(load);
+        let wheel = wheel(
+            closed,
+            low_speed,
+            low_speed_damping,
+            relaxation_lengths,
+            load_scaling,
+            load_table,
+        )?;
         Ok(Self {
             wheel: core(SpinWheel::new(wheel, inertia, rolling_radius, omega))?,
         })

@@ -150,26 +150,7 @@ impl<const N: usize> Scalar for Dual<N> {
     fn is_eq(self, other: Self) -> bool {
         self.re == other.re
     }
-    #[inline(always)]
-    fn select(mask: bool, a: Self, b: Self) -> Self {
-        if mask {
-            a
-        } else {
-            b
-        }
-    }
-    #[inline(always)]
-    fn branch<R: Select<Self>>(
-        mask: bool,
-        then: impl FnOnce() -> R,
-        otherwise: impl FnOnce() -> R,
-    ) -> R {
-        if mask {
-            then()
-        } else {
-            otherwise()
-        }
-    }
+    crate::num::scalar::bool_mask_methods!();
     #[inline(always)]
     fn sqrt(self) -> Self {
         let r = libm::sqrt(self.re);

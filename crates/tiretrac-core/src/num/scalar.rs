@@ -219,6 +219,7 @@ macro_rules! bool_mask_methods {
         }
     };
 }
+pub(crate) use bool_mask_methods;
 
 impl Scalar for f64 {
     type Mask = bool;
