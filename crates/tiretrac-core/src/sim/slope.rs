@@ -1,8 +1,8 @@
-//! The exact slopes `d(Fx, Fy, Mz)/d(sx, alpha, V)` of a model, without `std`: the model
-//! kernel run once with a three-component forward dual number ([`Dual`](dual::Dual)), the same generic code the
-//! evaluation runs with `f64` (see [`Scalar`]). The simulator's spin update
-//! ([`SpinWheel`](crate::sim::spin::SpinWheel)) needs only these; the full
-//! derivatives (feature `derivatives`) use num-dual, which needs `std`.
+//! The exact slopes `d(Fx, Fy, Mz)/d(sx, alpha, V)` of a model, without any feature: the
+//! model kernel run once with a three-component forward dual number
+//! ([`Dual`](dual::Dual)), the same generic code the evaluation runs with `f64` (see
+//! [`Scalar`]). The simulator's spin update ([`SpinWheel`](crate::sim::spin::SpinWheel))
+//! needs only these, so it does not need the `derivatives` feature.
 //!
 //! The branches compare real parts, so at a mode boundary the slope is that of the
 //! branch taken (the conventions of the `derivatives` module); at lock it is taken at
@@ -130,7 +130,7 @@ mod tests {
 
     #[test]
     fn the_slope_is_the_derivatives_modules() {
-        // Against num-dual's input Jacobian: the same kernel, the same branches.
+        // Against the derivatives module's input Jacobian: the same kernel and branches.
         for name in MODEL_NAMES {
             let m = AnyModel::from_name(name, TireParams::fr70_14()).unwrap();
             for (sx, alpha) in [
