@@ -956,22 +956,22 @@ mod tests {
     #[cfg(feature = "derivatives")]
     #[test]
     fn exact_derivatives_through_the_laws_match_central_differences() {
+        use crate::num::dual::Dual;
         use crate::types::params::Param;
-        use num_dual::DualSVec64;
         const N: usize = 14;
         let mut laws = RangeLaws::fr70_14();
         laws.ply_steer = 0.01;
         let base = TireParams::fr70_14();
         let (fz, p) = (1300.0, 27.0);
-        let seed = |x: f64, k: usize| DualSVec64::<N>::from_re(x).derivative(k);
+        let seed = |x: f64, k: usize| Dual::<N>::seeded(x, Some(k));
         let arr = laws.to_array();
-        let mut dual = [DualSVec64::<N>::from_re(0.0); 12];
+        let mut dual = [Dual::<N>::seeded(0.0, None); 12];
         for k in 0..12 {
             dual[k] = seed(arr[k], k);
         }
         let dl = RangeLaws::from_array(dual);
         let b = base.data();
-        let cst = DualSVec64::<N>::from_re;
+        let cst = |x: f64| Dual::<N>::seeded(x, None);
         let db = TireData {
             contact_length: cst(b.contact_length),
             carcass_stiffness_x: cst(b.carcass_stiffness_x),
@@ -1007,10 +1007,7 @@ mod tests {
             let (hi, lo) = (at(x + h), at(x - h));
             for param in Param::ALL {
                 let fd = (param.get(&hi) - param.get(&lo)) / (2.0 * h);
-                let exact = param
-                    .get(&out)
-                    .eps
-                    .unwrap_generic(nalgebra::Const::<N>, nalgebra::Const::<1>)[k];
+                let exact = param.get(&out).d[k];
                 let scale = param.get(b).abs() / x.abs().max(1e-3);
                 assert!(
                     (fd - exact).abs() <= 1e-6 * scale + 1e-9,
