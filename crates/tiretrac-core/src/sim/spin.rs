@@ -48,10 +48,13 @@ use crate::contact::model::{ContactModel, Kernel};
 use crate::derivatives::input_jacobian;
 use crate::models::model::{ClosedForm, TractionModel};
 use crate::models::AnyModel;
-use crate::sim::saturation::MAX_SLIP_ANGLE;
+use crate::sim::saturation::Clamped;
 use crate::sim::slope::slopes;
 use crate::sim::transient::{check_step, Advanced, LowSpeed, Wheel, WheelStep};
-use crate::sim::wheel::{evaluate_wheel, positive, BodySlip, WheelForces, WheelMotion, KINEMATICS};
+use crate::sim::wheel::{
+    evaluate_wheel_with, model_point, positive, BodySlip, Offsets, WheelForces, WheelMotion,
+    KINEMATICS,
+};
 use crate::types::error::{DomainError, Error};
 use crate::types::operating::{OperatingPoint, MAX_MAGNITUDE};
 use crate::types::traction::Traction;
@@ -380,13 +383,17 @@ struct ForceGradient {
 /// at an operating point (`None` for the moment of a model without one).
 type PointDerivatives = [Option<[f64; 4]>; 3];
 
-/// The derivatives of [`evaluate_wheel`]'s forces (`f` its result at `slip`) from the
-/// model-frame ones `derivatives` gives at each direction's operating point; with
-/// `full = false` the blend weight's derivative (with respect to `vx`) is left out.
+/// The derivatives of [`evaluate_wheel_with`]'s forces (`f` its result at `slip` with
+/// `offsets`) from the model-frame ones `derivatives` gives at each direction's operating
+/// point (the ply steer and the camber included); with `full = false` the blend weight's
+/// derivative (with respect to `vx`) is left out. The conicity force `c Fz xi_a/L` enters
+/// the values but not the slopes (the models give no derivative of `xi_a/L`).
+#[allow(clippy::too_many_arguments)]
 fn wheel_force_gradients<M: TractionModel>(
     model: &M,
     slip: BodySlip,
     f: &WheelForces,
+    offsets: &Offsets,
     vx: f64,
     blend_speed: f64,
     full: bool,
@@ -401,21 +408,11 @@ fn wheel_force_gradients<M: TractionModel>(
     }
     // One direction `s`: the derivatives of `s F(op(s slip))` (`Mz` not turned).
     let direction = |s: f64| -> Result<[Option<ForceGradient>; 3], Error> {
-        let msx = s * slip.sx;
-        let cx = !sx_free || msx > 1.0;
-        let alpha = libm::atan(s * slip.sy);
-        let ca = alpha.abs() > MAX_SLIP_ANGLE;
-        let op = OperatingPoint::new(
-            msx.min(1.0),
-            if ca {
-                MAX_SLIP_ANGLE.copysign(alpha)
-            } else {
-                alpha
-            },
-            f.op.fz,
-            f.op.v,
-        );
-        let dalpha = if ca {
+        // The point the evaluation took, clamped as there (ply steer and camber included).
+        let mut clamped = Clamped::default();
+        let op = model_point(slip, s, f.op.fz, f.op.v, offsets, &mut clamped);
+        let cx = !sx_free || clamped.sx;
+        let dalpha = if clamped.alpha {
             0.0
         } else {
             1.0 / (1.0 + slip.sy * slip.sy)
@@ -449,8 +446,9 @@ fn wheel_force_gradients<M: TractionModel>(
     // The two evaluations again for d/dw (the result holds only their blend).
     let mut values = [None; 3];
     if full {
-        let forward = crate::sim::wheel::evaluate_wheel(model, slip, f.op.fz, f.op.v, 1e300, 0.0)?;
-        let reverse = crate::sim::wheel::evaluate_wheel(model, slip, f.op.fz, f.op.v, -1e300, 0.0)?;
+        let (fz, v) = (f.op.fz, f.op.v);
+        let forward = evaluate_wheel_with(model, slip, fz, v, 1e300, 0.0, offsets)?;
+        let reverse = evaluate_wheel_with(model, slip, fz, v, -1e300, 0.0, offsets)?;
         let (a, b) = (forward.traction, reverse.traction);
         values = [
             Some(a.fx - b.fx),
@@ -495,8 +493,9 @@ fn step_with_jacobian<M: Kernel + TractionModel>(
     let sigma = wheel.lengths();
     let a = wheel.advance(model.tire(), sigma, dt, motion);
     let v = motion.speed();
-    let f = evaluate_wheel(model, a.slip, fz, v, motion.vx, v_low)?;
-    let g = wheel_force_gradients(model, a.slip, &f, motion.vx, v_low, true, |op| {
+    let offsets = wheel.offsets(motion);
+    let f = evaluate_wheel_with(model, a.slip, fz, v, motion.vx, v_low, &offsets)?;
+    let g = wheel_force_gradients(model, a.slip, &f, &offsets, motion.vx, v_low, true, |op| {
         let j = input_jacobian(model, op)?;
         let a = |x: crate::derivatives::InputGradient| [x.sx, x.alpha, x.fz, x.v];
         Ok([Some(a(j.fx)), Some(a(j.fy)), j.mz.map(a)])
@@ -541,17 +540,20 @@ fn spin_step<M: Kernel + TractionModel>(
             loop {
                 let motion = WheelMotion::new(vx, vy, omega, radius);
                 let a = wheel.advance(model.tire(), sigma, dt, &motion);
-                let f = evaluate_wheel(model, a.slip, fz, motion.speed(), vx, v_low)?;
+                let offsets = wheel.offsets(&motion);
+                let f =
+                    evaluate_wheel_with(model, a.slip, fz, motion.speed(), vx, v_low, &offsets)?;
                 iterations += 1;
                 if dt == 0.0 {
                     // No time passes: the spin stays, the brake holds a wheel at rest.
                     return Ok((a, f, omega, 0.0, omega == 0.0, iterations, 0.0));
                 }
-                let g = wheel_force_gradients(model, a.slip, &f, vx, v_low, true, |op| {
-                    let d = slopes(model, op)?;
-                    // (sx, alpha, V) -> (sx, alpha, Fz, V); Fz is held.
-                    Ok(d.map(|d| d.map(|[sx, alpha, v]| [sx, alpha, 0.0, v])))
-                })?;
+                let g =
+                    wheel_force_gradients(model, a.slip, &f, &offsets, vx, v_low, true, |op| {
+                        let d = slopes(model, op)?;
+                        // (sx, alpha, V) -> (sx, alpha, Fz, V); Fz is held.
+                        Ok(d.map(|d| d.map(|[sx, alpha, v]| [sx, alpha, 0.0, v])))
+                    })?;
                 let p = slip_partials(wheel, &a, dt, &motion);
                 let slope = |k: usize| g[k].map(|d| d.sx * p.sx_omega);
                 // The falling part of the force curve (dFx/domega < 0) is left explicit:
@@ -804,6 +806,40 @@ mod tests {
                     s.dfx_dvx
                 );
             }
+        }
+    }
+
+    #[test]
+    fn the_operating_range_laws_and_offsets_reach_the_spin_step() {
+        use crate::types::range::{OperatingRange, RangeLaws};
+        let mut laws = RangeLaws::fr70_14_si();
+        laws.ply_steer = 0.002;
+        laws.conicity = 0.01;
+        let fz = 1.3 * laws.reference_load;
+        let ranged = |name: &str| wheel(name, DAMPING).with_load(OperatingRange::Laws(laws));
+        for name in MODEL_NAMES {
+            // Free rolling at 15 m/s: the SpinWheel settles its spin, then a Wheel held at
+            // that spin settles to the same forces (the laws' tyre at this load, the ply
+            // steer and the conicity: a lateral force without a slip angle).
+            let mut spin = SpinWheel::new(ranged(name), 1.2, R, 15.0 / R).unwrap();
+            let mut s = spin.step(1e-3, 15.0, 0.0, fz, Torques::default()).unwrap();
+            for _ in 0..3000 {
+                s = spin.step(1e-3, 15.0, 0.0, fz, Torques::default()).unwrap();
+            }
+            let mut plain = ranged(name);
+            let m = WheelMotion::new(15.0, 0.0, s.omega, R);
+            let mut w = plain.step(1e-3, &m, fz).unwrap();
+            for _ in 0..3000 {
+                w = plain.step(1e-3, &m, fz).unwrap();
+            }
+            let (a, b) = (s.step.traction, w.traction);
+            assert!(a.fy.abs() > 1e-3 * fz, "{name}: {a:?}");
+            assert!((a.fy - b.fy).abs() <= 1e-9 * fz, "{name}: {a:?} vs {b:?}");
+            assert!((a.fx - b.fx).abs() <= 1e-9 * fz, "{name}: {a:?} vs {b:?}");
+            // Without the offsets the same wheel rolls straight.
+            let mut off = SpinWheel::new(wheel(name, DAMPING), 1.2, R, 15.0 / R).unwrap();
+            let o = off.step(1e-3, 15.0, 0.0, fz, Torques::default()).unwrap();
+            assert!(o.step.traction.fy.abs() < 1e-9 * fz, "{name}: {o:?}");
         }
     }
 

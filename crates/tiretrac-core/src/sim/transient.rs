@@ -374,7 +374,15 @@ impl<M: TractionModel + Sized> Wheel<M> {
         let (advanced, f) = self.with_model(fz, |model, sigma| {
             let a = self.advance(model.tire(), sigma, dt, motion);
             let offsets = self.offsets(motion);
-            let f = evaluate_wheel_with(model, a.slip, fz, motion.speed(), motion.vx, v_low, &offsets)?;
+            let f = evaluate_wheel_with(
+                model,
+                a.slip,
+                fz,
+                motion.speed(),
+                motion.vx,
+                v_low,
+                &offsets,
+            )?;
             Ok((a, f))
         })?;
         Ok(self.commit(fz, &advanced, &f))

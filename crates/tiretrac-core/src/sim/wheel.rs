@@ -282,7 +282,7 @@ pub struct Offsets {
 /// Model-frame point for body slips `slip` evaluated in direction `s` (= +-1), clamped to
 /// `sx <= 1` and `|alpha| <= MAX_SLIP_ANGLE`.
 #[inline]
-fn model_point(
+pub(crate) fn model_point(
     slip: BodySlip,
     s: f64,
     fz: f64,
