@@ -1,6 +1,6 @@
-//! A wheel that owns its spin ([`SpinWheel`]) and the Jacobian of one wheel step
-//! ([`Wheel::step_with_jacobian`]), both from the exact derivatives (feature
-//! `derivatives`).
+//! A wheel that owns its spin ([`SpinWheel`], from the exact slopes of the model kernel)
+//! and, with the feature `derivatives`, the Jacobian of one wheel step
+//! (`Wheel::step_with_jacobian`).
 //!
 //! [`Wheel::step`] takes the spin rate `omega` as an input, so the caller integrates
 //! `I domega/dt = T_drive - T_brake - Re Fx`. Explicitly that is stable only for

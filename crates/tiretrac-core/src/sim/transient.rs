@@ -252,7 +252,7 @@ pub const MIN_RELAXATION_SCALE: f64 = 1e-3;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
 pub struct WheelStep {
-    /// Forces and moment in the wheel frame (see [`WheelForces`](crate::sim::wheel::WheelForces)).
+    /// Forces and moment in the wheel frame (see [`WheelForces`]).
     pub traction: Traction,
     /// The model-frame operating point evaluated (the dominant direction's).
     pub op: OperatingPoint,
