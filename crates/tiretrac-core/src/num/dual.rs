@@ -116,16 +116,7 @@ impl<const N: usize> Div<f64> for Dual<N> {
 }
 
 impl<const N: usize> Scalar for Dual<N> {
-    type Mask = bool;
-
-    #[inline(always)]
-    fn all(mask: bool) -> bool {
-        mask
-    }
-    #[inline(always)]
-    fn any(mask: bool) -> bool {
-        mask
-    }
+    crate::num::scalar::bool_mask_methods!();
     #[inline(always)]
     fn cst(x: f64) -> Self {
         Self::new(x, [0.0; N])
@@ -150,7 +141,6 @@ impl<const N: usize> Scalar for Dual<N> {
     fn is_eq(self, other: Self) -> bool {
         self.re == other.re
     }
-    crate::num::scalar::bool_mask_methods!();
     #[inline(always)]
     fn sqrt(self) -> Self {
         let r = libm::sqrt(self.re);

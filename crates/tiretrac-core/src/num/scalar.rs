@@ -192,11 +192,21 @@ macro_rules! select_fields {
 }
 pub(crate) use select_fields;
 
-/// The `select` and `branch` of a [`Scalar`] whose mask is a plain `bool` (one point:
-/// `f64` and the dual numbers): an `if` on the mask, inlined so that the `f64` path
-/// compiles to the branch it replaces.
+/// The mask type, `all`, `any`, `select` and `branch` of a [`Scalar`] whose mask is a
+/// plain `bool` (one point: `f64` and the dual numbers): an `if` on the mask, inlined so
+/// that the `f64` path compiles to the branch it replaces.
 macro_rules! bool_mask_methods {
     () => {
+        type Mask = bool;
+
+        #[inline(always)]
+        fn all(mask: bool) -> bool {
+            mask
+        }
+        #[inline(always)]
+        fn any(mask: bool) -> bool {
+            mask
+        }
         #[inline(always)]
         fn select(mask: bool, a: Self, b: Self) -> Self {
             if mask {
@@ -222,16 +232,7 @@ macro_rules! bool_mask_methods {
 pub(crate) use bool_mask_methods;
 
 impl Scalar for f64 {
-    type Mask = bool;
-
-    #[inline(always)]
-    fn all(mask: bool) -> bool {
-        mask
-    }
-    #[inline(always)]
-    fn any(mask: bool) -> bool {
-        mask
-    }
+    bool_mask_methods!();
 
     #[inline(always)]
     fn cst(x: f64) -> Self {
@@ -257,7 +258,6 @@ impl Scalar for f64 {
     fn is_eq(self, other: Self) -> bool {
         self == other
     }
-    bool_mask_methods!();
     #[inline(always)]
     fn sqrt(self) -> Self {
         libm::sqrt(self)
