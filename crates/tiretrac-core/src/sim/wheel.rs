@@ -159,6 +159,19 @@ impl WheelMotion {
     /// # Errors
     /// [`Error::OutOfDomain`] naming [`KINEMATICS`] and the offending input.
     pub fn check(&self) -> Result<(), Error> {
+        // All valid (the common case) in one branch-free test; NaN fails every `<=`. The
+        // checks one by one below only name what is wrong.
+        let within = |x: f64| x.abs() <= MAX_MAGNITUDE;
+        let r = self.rolling_radius;
+        if within(self.vx)
+            & within(self.vy)
+            & within(self.omega)
+            & within(self.camber)
+            & (r > 0.0)
+            & (r <= MAX_MAGNITUDE)
+        {
+            return Ok(());
+        }
         finite("vx", self.vx)?;
         finite("vy", self.vy)?;
         finite("omega", self.omega)?;
@@ -307,7 +320,7 @@ pub(crate) fn model_point(
 }
 
 /// `model` at `op` in the model frame of direction `s`, with the conicity force.
-#[inline]
+#[inline(always)]
 fn evaluate_in_frame<M: TractionModel + ?Sized>(
     model: &M,
     op: &OperatingPoint,
