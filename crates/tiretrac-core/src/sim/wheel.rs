@@ -159,6 +159,19 @@ impl WheelMotion {
     /// # Errors
     /// [`Error::OutOfDomain`] naming [`KINEMATICS`] and the offending input.
     pub fn check(&self) -> Result<(), Error> {
+        // All valid (the common case) in one branch-free test; NaN fails every `<=`. The
+        // checks one by one below only name what is wrong.
+        let within = |x: f64| x.abs() <= MAX_MAGNITUDE;
+        let r = self.rolling_radius;
+        if within(self.vx)
+            & within(self.vy)
+            & within(self.omega)
+            & within(self.camber)
+            & (r > 0.0)
+            & (r <= MAX_MAGNITUDE)
+        {
+            return Ok(());
+        }
         finite("vx", self.vx)?;
         finite("vy", self.vy)?;
         finite("omega", self.omega)?;
@@ -282,7 +295,7 @@ pub struct Offsets {
 /// Model-frame point for body slips `slip` evaluated in direction `s` (= +-1), clamped to
 /// `sx <= 1` and `|alpha| <= MAX_SLIP_ANGLE`.
 #[inline]
-fn model_point(
+pub(crate) fn model_point(
     slip: BodySlip,
     s: f64,
     fz: f64,
@@ -307,7 +320,7 @@ fn model_point(
 }
 
 /// `model` at `op` in the model frame of direction `s`, with the conicity force.
-#[inline]
+#[inline(always)]
 fn evaluate_in_frame<M: TractionModel + ?Sized>(
     model: &M,
     op: &OperatingPoint,
