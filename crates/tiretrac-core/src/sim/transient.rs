@@ -834,9 +834,18 @@ mod range_tests {
         let ratio = per_load(2.0 * fz0, None) / per_load(fz0, None);
         let want = libm::pow(2.0, 0.28 - 1.0);
         assert!((ratio / want - 1.0).abs() < 0.05, "{ratio} vs {want}");
-        // Higher pressure, shorter contact, lower stiffness.
-        let hi = per_load(fz0, Some(1.25 * laws.nominal_pressure));
-        assert!(hi < per_load(fz0, None));
+        // Higher pressure: a shorter contact and a stiffer carcass; with the FR70-14's
+        // share outside the tread (0.7) the carcass wins (Calpha 8000 -> 8099 lb/rad at
+        // 28 psi, docs/derivations/10-operating-range.md); a pure brush softens.
+        let p_hi = Some(1.25 * laws.nominal_pressure);
+        assert!(per_load(fz0, p_hi) > per_load(fz0, None));
+        let mut brush = laws;
+        brush.cornering_compliance_share = 0.0;
+        let brush_fy = |p: Option<f64>| {
+            let mut w = laws_wheel("hsri_nbs_1", brush).with_pressure(p);
+            -steady_fy(&mut w, fz0).0
+        };
+        assert!(brush_fy(p_hi) < brush_fy(None));
     }
 
     #[test]

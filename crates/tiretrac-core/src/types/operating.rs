@@ -45,9 +45,10 @@ pub struct OperatingPoint {
     pub pressure: Option<f64>,
 }
 
-/// The reason a non-zero camber is refused (the contact regions have no camber term).
+/// The reason a model alone refuses a non-zero camber: camber reaches the models as its
+/// equivalent slip angle through the operating-range laws, which know the tyre's radius.
 pub const CAMBER_NOT_MODELLED: &str =
-    "camber is not modelled by the contact regions (only camber = 0 is defined)";
+    "camber needs the operating-range laws (the tyre radius); the models alone take camber = 0";
 
 impl OperatingPoint {
     /// An operating point from its four components, at zero camber and the nominal
@@ -124,6 +125,23 @@ impl OperatingPoint {
     #[cold]
     #[inline(never)]
     fn camber_and_pressure_reason(&self, model: &'static str) -> Result<(), Error> {
+        self.check_camber_and_pressure(model)?;
+        if self.camber != 0.0 {
+            return Err(Error::OutOfDomain {
+                model,
+                reason: DomainError::Undefined(CAMBER_NOT_MODELLED),
+            });
+        }
+        Ok(())
+    }
+
+    /// Check the camber (finite, below 90 deg) and the pressure (finite and positive)
+    /// without refusing a non-zero camber: what the operating-range laws take
+    /// ([`RangeLaws::point`](crate::types::range::RangeLaws::point)).
+    ///
+    /// # Errors
+    /// [`Error::OutOfDomain`] naming `model` with the first violated condition.
+    pub fn check_camber_and_pressure(&self, model: &'static str) -> Result<(), Error> {
         let fail = |reason| Err(Error::OutOfDomain { model, reason });
         let gamma = self.camber;
         if !gamma.is_finite() {
@@ -142,9 +160,6 @@ impl OperatingPoint {
             if p < 1.0 / MAX_MAGNITUDE {
                 return fail(DomainError::NonPositivePressure(p));
             }
-        }
-        if gamma != 0.0 {
-            return fail(DomainError::Undefined(CAMBER_NOT_MODELLED));
         }
         Ok(())
     }

@@ -8,11 +8,12 @@
 //! one concept that gives the tyre at `(Fz, p)` from the tyre at its reference condition
 //! `(Fz0, p0)`, in one of three forms:
 //!
-//! * [`RangeLaws`], physical laws with 12 parameters, each with a unit and a meaning
+//! * [`RangeLaws`], laws with 14 parameters, each with a unit and a meaning
 //!   ([`RangeLaws::PARAMETERS`]): the contact length from the tyre's deflection, the
 //!   traction stiffnesses from the tread (brush theory) in series with a load-independent
 //!   part, the friction coefficients from the mean contact pressure, the carcass rates
-//!   from the inflation pressure, and the ply-steer and conicity offsets;
+//!   from the inflation pressure, the ply-steer and conicity offsets, and camber as its
+//!   equivalent slip angle ([`RangeLaws::point`]);
 //! * [`LoadScaling`], a power law `X(Fz) = X0 (Fz / Fz0)^n` for `L`, `Cs`, `Calpha`;
 //! * [`LoadTable`], piecewise-linear interpolation in `Fz` of measured `L`, `Cs`, `Calpha`.
 //!
@@ -26,13 +27,14 @@
 
 use crate::num::scalar::Scalar;
 use crate::types::error::Error;
-use crate::types::operating::MAX_MAGNITUDE;
+use crate::types::operating::{OperatingPoint, MAX_MAGNITUDE};
 use crate::types::params::{TireData, TireParams, INCH_IN_M, LBF_IN_N};
+use crate::types::traction::Traction;
 
 /// One pound-force per square inch in pascals.
 pub const PSI_IN_PA: f64 = LBF_IN_N / (INCH_IN_M * INCH_IN_M);
 
-/// The operating-range laws of one tyre: 12 parameters, each with a unit and a physical
+/// The operating-range laws of one tyre: 14 parameters, each with a unit and a physical
 /// meaning (table in [`RangeLaws::PARAMETERS`]). The tyre's own [`TireParams`] are its
 /// values at the reference condition `(Fz0, p0)`; [`RangeLaws::tire_data`] gives them at
 /// any `(Fz, p)`.
@@ -46,10 +48,13 @@ pub const PSI_IN_PA: f64 = LBF_IN_N / (INCH_IN_M * INCH_IN_M);
 /// kz   = kz0 (1 - e_z + e_z P)                          vertical stiffness
 /// d    = Fz / kz,  d0 = Fz0 / kz0                       deflection (d <= R)
 /// L    = L0 sqrt((2 R d - d^2) / (2 R d0 - d0^2))       chord of the deflected circle
-/// C    = C0 r^2 / (1 - s + s r^2),  r = L / L0          tread (~L^2) in series with the rest
-/// mu   = mu_ref / (1 - m + m q),    q = (Fz / Fz0) / r  mean contact pressure ratio
 /// K    = K0 (1 - e + e P)                               carcass rate vs pressure
+/// C    = C0 r^2 k / ((1 - s) k + s r^2),  r = L / L0, k = K / K0
+///                                         tread (~L^2) in series with the rest (~k)
+/// mu   = mu_ref (1 + p_mu (P - 1)) / (1 - m + m q),  q = (Fz / Fz0) / r
+///                                         mean contact pressure ratio, pressure slope
 /// alpha_eff = alpha + ply_steer;  Fy += conicity Fz (xi_a / L)
+/// tan(alpha_eq) = tan(alpha_eff) - (1 - sx) k_g L sin(gamma) / (6 R)   camber
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RangeLaws<T = f64> {
@@ -90,6 +95,16 @@ pub struct RangeLaws<T = f64> {
     /// adhesion (`Fy += c Fz xi_a/L`; it acts on the adhering tread only, a cone shape
     /// deforms no sliding element).
     pub conicity: T,
+    /// `k_g` [-], `0..=10`: camber thrust over the thin-disc brush value
+    /// `Calpha L sin(gamma) / (6 R)` (`docs/derivations/11-camber.md`): Pacejka's
+    /// `1 - eps_gamma` where the belt takes out part of the camber curvature (below 1),
+    /// above 1 for a wide tread with a rounded crown.
+    pub camber_thrust_factor: T,
+    /// `p_mu` [-], `-1..=1`: relative change of the friction coefficients per unit
+    /// relative change of the pressure, `mu ~ 1 + p_mu (P - 1)` (at least a tenth of
+    /// the value at `p0`): the first-order pressure term of the Magic Formula's peak
+    /// friction (`p_Px3`, `p_Py3`), which no brush law gives.
+    pub friction_pressure_slope: T,
 }
 
 /// One parameter of [`RangeLaws`]: its field name, symbol, unit and meaning.
@@ -140,7 +155,7 @@ const TINY: f64 = 1.0 / MAX_MAGNITUDE;
 impl<T: Copy> RangeLaws<T> {
     /// The parameters as an array, in the order of [`RangeLaws::PARAMETERS`].
     #[must_use]
-    pub const fn to_array(&self) -> [T; 12] {
+    pub const fn to_array(&self) -> [T; 14] {
         [
             self.reference_load,
             self.nominal_pressure,
@@ -154,12 +169,14 @@ impl<T: Copy> RangeLaws<T> {
             self.carcass_inflation_share,
             self.ply_steer,
             self.conicity,
+            self.camber_thrust_factor,
+            self.friction_pressure_slope,
         ]
     }
 
     /// The laws from an array in the order of [`RangeLaws::PARAMETERS`].
     #[must_use]
-    pub const fn from_array(v: [T; 12]) -> Self {
+    pub const fn from_array(v: [T; 14]) -> Self {
         Self {
             reference_load: v[0],
             nominal_pressure: v[1],
@@ -173,6 +190,8 @@ impl<T: Copy> RangeLaws<T> {
             carcass_inflation_share: v[9],
             ply_steer: v[10],
             conicity: v[11],
+            camber_thrust_factor: v[12],
+            friction_pressure_slope: v[13],
         }
     }
 }
@@ -180,7 +199,7 @@ impl<T: Copy> RangeLaws<T> {
 impl RangeLaws<f64> {
     /// The parameters: name, symbol, unit, meaning and range, in the order of
     /// [`to_array`](Self::to_array).
-    pub const PARAMETERS: [LawParameter; 12] = [
+    pub const PARAMETERS: [LawParameter; 14] = [
         law("reference_load", "Fz0", "force", "load at which the tyre's parameters hold", TINY, MAX_MAGNITUDE),
         law("nominal_pressure", "p0", "pressure", "inflation pressure at which the tyre's parameters hold", TINY, MAX_MAGNITUDE),
         law("radius", "R", "length", "unloaded outer radius", TINY, MAX_MAGNITUDE),
@@ -193,6 +212,8 @@ impl RangeLaws<f64> {
         law("carcass_inflation_share", "e_K", "-", "share of the carcass rates Kx, Ky carried by the inflation pressure", 0.0, 1.0),
         law("ply_steer", "alpha_ps", "rad", "slip-angle offset of the belt's cord angles", -0.1, 0.1),
         law("conicity", "c", "-", "lateral force per unit load at zero slip from the cone shape", -0.1, 0.1),
+        law("camber_thrust_factor", "k_g", "-", "camber thrust over the thin-disc brush value Calpha L sin(gamma) / (6 R)", 0.0, 10.0),
+        law("friction_pressure_slope", "p_mu", "-", "relative change of friction per relative change of pressure", -1.0, 1.0),
     ];
 
     /// Validate `laws`.
@@ -224,7 +245,7 @@ impl RangeLaws<f64> {
 
     /// The laws that leave the tyre as it is at its reference condition for every
     /// `(Fz, p)` except through the contact length: every share 1 for the stiffnesses,
-    /// 0 for friction and the carcass, no offsets. A starting point for a fit.
+    /// 0 for friction and the carcass, no offsets, the thin-disc camber thrust. A starting point for a fit.
     ///
     /// # Errors
     /// As [`RangeLaws::new`].
@@ -247,6 +268,8 @@ impl RangeLaws<f64> {
             carcass_inflation_share: 0.0,
             ply_steer: 0.0,
             conicity: 0.0,
+            camber_thrust_factor: 1.0,
+            friction_pressure_slope: 0.0,
         })
     }
 
@@ -264,7 +287,8 @@ impl RangeLaws<f64> {
     ///   reference (the load sensitivity typical of passenger tyres; the report's
     ///   friction law has no load term);
     /// * `e_K = 0.5` (the carcass rates, measured at 24 psi only, half membrane);
-    /// * no ply steer or conicity (the report's symmetric model tyre).
+    /// * no ply steer or conicity (the report's symmetric model tyre); the thin-disc
+    ///   camber thrust (`k_g = 1`).
     ///
     /// These are estimates where the report's data were lost or never taken; the
     /// reasoning is in `docs/derivations/10-operating-range.md`.
@@ -283,6 +307,8 @@ impl RangeLaws<f64> {
             carcass_inflation_share: 0.5,
             ply_steer: 0.0,
             conicity: 0.0,
+            camber_thrust_factor: 1.0,
+            friction_pressure_slope: 0.0,
         }
     }
 
@@ -309,10 +335,108 @@ impl RangeLaws<f64> {
     }
 }
 
+/// One operating point seen through the laws: the tyre at its load and pressure, the
+/// point the models evaluate there, and the conicity force to add to their result
+/// ([`RangeLaws::point`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RangedPoint {
+    /// The tyre at the point's load and pressure ([`RangeLaws::tire_at`]).
+    pub tire: TireParams,
+    /// The model-frame point: the ply steer added to the slip angle, the camber turned
+    /// into its equivalent slip angle ([`camber_equivalent_slip_angle`]), camber 0.
+    pub op: OperatingPoint,
+    /// `c` [-]: the conicity of the laws, `Fy += c Fz xi_a/L` ([`finish`](Self::finish)).
+    pub conicity: f64,
+}
+
+impl RangedPoint {
+    /// A model's traction at [`op`](Self::op) with the conicity force added.
+    #[must_use]
+    pub fn finish(&self, mut traction: Traction) -> Traction {
+        if self.conicity != 0.0 {
+            traction.fy += self.conicity * self.op.fz * traction.adhesion_limit;
+        }
+        traction
+    }
+}
+
+/// The slip angle \[rad\] with which a model at zero camber gives the camber thrust of
+/// the brush at camber `gamma` \[rad\] (`docs/derivations/11-camber.md`, 11.6):
+///
+/// `tan(alpha_eq) = tan(alpha) - (1 - sx) k_g L sin(gamma) / (6 R)`,
+///
+/// the lateral rolling slip `sy' = sy / (1 - sx)` lowered by a third of the camber
+/// parabola's slope at the entry, `g L / 3` with `g = k_g sin(gamma) / (2 R)`. In complete
+/// adhesion the equivalent slip gives the brush's camber thrust exactly (the adhesion
+/// field's `Fy` depends on the displacement's mean only); the parabola's moment, which
+/// is zero at `sx = 0`, and its effect on where the adhesion region ends are not carried.
+/// `contact_length` and `radius` in one length unit.
+#[must_use]
+pub fn camber_equivalent_slip_angle(
+    alpha: f64,
+    sx: f64,
+    gamma: f64,
+    contact_length: f64,
+    radius: f64,
+    factor: f64,
+) -> f64 {
+    let shift = (1.0 - sx) * factor * contact_length * libm::sin(gamma) / (6.0 * radius);
+    libm::atan(libm::tan(alpha) - shift)
+}
+
+impl RangeLaws<f64> {
+    /// `op` through the laws: the tyre at `(op.fz, op.pressure)` (nominal pressure when
+    /// `None`), the slip angle with the ply steer and the camber's equivalent slip
+    /// ([`camber_equivalent_slip_angle`], with the contact length at the point), and the
+    /// conicity. `base` is the tyre at the reference condition. A model evaluates
+    /// [`RangedPoint::op`] with [`RangedPoint::tire`] and [`RangedPoint::finish`] adds
+    /// the conicity; at zero camber, the reference load and the nominal pressure, with no
+    /// offsets, that is the model's own result bit for bit.
+    ///
+    /// # Errors
+    /// [`Error::OutOfDomain`] naming `model` for a camber or pressure outside the domain
+    /// ([`OperatingPoint::check_camber_and_pressure`]); [`Error::InvalidParameter`] as
+    /// [`OperatingRange::tire_at_pressure`]. The other inputs are checked by the model.
+    pub fn point(
+        &self,
+        base: &TireParams,
+        op: &OperatingPoint,
+        model: &'static str,
+    ) -> Result<RangedPoint, Error> {
+        let gamma = op.camber;
+        op.check_camber_and_pressure(model)?;
+        let tire = OperatingRange::Laws(*self).tire_at_pressure(base, op.fz, op.pressure)?;
+        let mut alpha = op.alpha + self.ply_steer;
+        if gamma != 0.0 {
+            alpha = camber_equivalent_slip_angle(
+                alpha,
+                op.sx,
+                gamma,
+                tire.contact_length(),
+                self.radius,
+                self.camber_thrust_factor,
+            );
+        }
+        Ok(RangedPoint {
+            tire,
+            op: OperatingPoint {
+                alpha,
+                camber: 0.0,
+                ..*op
+            },
+            conicity: self.conicity,
+        })
+    }
+}
+
 /// `"within min..max"` for a parameter's range.
 const fn range_text(p: &LawParameter) -> &'static str {
-    if p.min == 0.0 {
+    if p.min == 0.0 && p.max == 10.0 {
+        "finite, within 0..10"
+    } else if p.min == 0.0 {
         "finite, within 0..1"
+    } else if p.min == -1.0 {
+        "finite, within -1..1"
     } else if p.min < 0.0 {
         "finite, within -0.1..0.1"
     } else {
@@ -363,10 +487,13 @@ impl<T: Scalar> RangeLaws<T> {
         let ratio = pressure / self.nominal_pressure;
         let r = self.contact_length_ratio(fz, pressure);
         let r2 = r * r;
-        let stiffness = |c0: T, s: T| c0 * r2 / (one - s + s * r2);
-        let q = fz / self.reference_load / r;
-        let friction = |mu: T, m: T| mu / (one - m + m * q);
         let carcass = Self::pressure_factor(self.carcass_inflation_share, ratio);
+        // 1/C = (1 - s)/(C0 r^2) + s/(C0 K): the tread (~L^2) in series with the rest,
+        // which the inflation stiffens as it does the carcass rates.
+        let stiffness = |c0: T, s: T| c0 * r2 * carcass / ((one - s) * carcass + s * r2);
+        let q = fz / self.reference_load / r;
+        let slope = (one + self.friction_pressure_slope * (ratio - one)).max(T::cst(0.1));
+        let friction = |mu: T, m: T| mu * slope / (one - m + m * q);
         TireData {
             contact_length: base.contact_length * r,
             carcass_stiffness_x: base.carcass_stiffness_x * carcass,
@@ -785,7 +912,7 @@ mod tests {
         assert!((t.static_friction() - 0.9482).abs() < 5e-5);
         let t = laws.tire_at(&base, 700.0, 28.0).unwrap();
         assert!((t.contact_length() - 5.898).abs() < 5e-4);
-        assert!((t.cornering_stiffness() - 6750.0).abs() < 0.5);
+        assert!((t.cornering_stiffness() - 7071.5).abs() < 0.5);
         assert!((t.carcass_stiffness_x() - 1083.3).abs() < 0.05);
         // The table is the laws tabulated.
         let rows = LoadTable::fr70_14();
@@ -855,8 +982,13 @@ mod tests {
                 500.0 * (0.5 + 0.5 * 30.0 / 24.0)
             ) < 1e-14
         );
-        // Mean contact pressure higher: friction lower; contact shorter: stiffness lower.
-        assert!(high.static_friction() < 1.0 && high.cornering_stiffness() < 8000.0);
+        // Mean contact pressure higher: friction lower. The stiffness: the tread part
+        // (~L^2) softer, the rest (~K) stiffer; independently, 1/C = 0.3/(C0 r^2) + 0.7/(C0 k).
+        assert!(high.static_friction() < 1.0);
+        let (r2, k) = ((chord / 7.5).powi(2), 0.5 + 0.5 * 30.0 / 24.0);
+        let c = 1.0 / (0.3 / (8000.0 * r2) + 0.7 / (8000.0 * k));
+        assert!(rel(high.cornering_stiffness(), c) < 1e-12);
+        assert!(high.cornering_stiffness() > 8000.0 && low.cornering_stiffness() < 8000.0);
         // A rigid carcass stays rigid.
         let rigid = laws
             .tire_at(&base.with_rigid_carcass(), 1200.0, 30.0)
@@ -869,7 +1001,7 @@ mod tests {
         let good = RangeLaws::fr70_14();
         assert!(RangeLaws::new(good).is_ok());
         assert!(RangeLaws::new(RangeLaws::fr70_14_si()).is_ok());
-        for i in 0..12 {
+        for i in 0..14 {
             let mut v = good.to_array();
             v[i] = f64::NAN;
             let err = RangeLaws::new(RangeLaws::from_array(v)).unwrap_err();
@@ -897,7 +1029,7 @@ mod tests {
         assert_eq!(laws.offsets(), (0.0, 0.0));
         let names: std::collections::BTreeSet<_> =
             RangeLaws::PARAMETERS.iter().map(|p| p.name).collect();
-        assert_eq!(names.len(), 12);
+        assert_eq!(names.len(), 14);
         assert!(RangeLaws::PARAMETERS.len() <= 15);
     }
 
@@ -958,15 +1090,16 @@ mod tests {
     fn exact_derivatives_through_the_laws_match_central_differences() {
         use crate::num::dual::Dual;
         use crate::types::params::Param;
-        const N: usize = 14;
+        const N: usize = 16;
         let mut laws = RangeLaws::fr70_14();
         laws.ply_steer = 0.01;
+        laws.friction_pressure_slope = 0.2;
         let base = TireParams::fr70_14();
         let (fz, p) = (1300.0, 27.0);
         let seed = |x: f64, k: usize| Dual::<N>::seeded(x, Some(k));
         let arr = laws.to_array();
-        let mut dual = [Dual::<N>::seeded(0.0, None); 12];
-        for k in 0..12 {
+        let mut dual = [Dual::<N>::seeded(0.0, None); 14];
+        for k in 0..14 {
             dual[k] = seed(arr[k], k);
         }
         let dl = RangeLaws::from_array(dual);
@@ -983,12 +1116,12 @@ mod tests {
             sliding_friction_x: cst(b.sliding_friction_x),
             sliding_friction_y: cst(b.sliding_friction_y),
         };
-        let out = dl.tire_data(&db, seed(fz, 12), seed(p, 13));
-        let eval = |v: [f64; 12], fz: f64, p: f64| RangeLaws::from_array(v).tire_data(b, fz, p);
+        let out = dl.tire_data(&db, seed(fz, 14), seed(p, 15));
+        let eval = |v: [f64; 14], fz: f64, p: f64| RangeLaws::from_array(v).tire_data(b, fz, p);
         for k in 0..N {
-            let x = if k < 12 {
+            let x = if k < 14 {
                 arr[k]
-            } else if k == 12 {
+            } else if k == 14 {
                 fz
             } else {
                 p
@@ -998,8 +1131,8 @@ mod tests {
                 let mut v = arr;
                 let (mut f, mut q) = (fz, p);
                 match k {
-                    12 => f = x,
-                    13 => q = x,
+                    14 => f = x,
+                    15 => q = x,
                     _ => v[k] = x,
                 }
                 eval(v, f, q)
@@ -1015,5 +1148,79 @@ mod tests {
                 );
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod point_tests {
+    use super::*;
+    use crate::models::{AnyModel, ModelName};
+    use crate::TractionModel;
+
+    /// At the reference condition, zero camber and no offsets every model's result
+    /// through the laws is its own result bit for bit.
+    #[test]
+    fn the_reference_point_is_the_model_itself() {
+        let laws = RangeLaws::fr70_14();
+        let base = TireParams::fr70_14();
+        let op = OperatingPoint::new(0.1, 0.05, 1000.0, 30.0);
+        for &name in ModelName::ALL {
+            let model = AnyModel::new(name, base);
+            let p = laws.point(&base, &op, name.as_str()).unwrap();
+            assert_eq!(p.tire, base);
+            assert_eq!(p.op, op);
+            let direct = model.evaluate(&op).unwrap();
+            assert_eq!(
+                p.finish(name.build(p.tire).evaluate(&p.op).unwrap()),
+                direct
+            );
+        }
+    }
+
+    /// A small camber alone gives every model the thin-disc camber thrust
+    /// `Calpha L sin(gamma) / (6 R)` toward the lean (report `+y` for `gamma > 0`),
+    /// scaled by `k_g`; ply steer and conicity add their offsets.
+    #[test]
+    fn camber_gives_the_brush_camber_thrust_in_every_model() {
+        let mut laws = RangeLaws::fr70_14();
+        let base = TireParams::fr70_14();
+        let (l, r, ca) = (
+            base.contact_length(),
+            laws.radius,
+            base.cornering_stiffness(),
+        );
+        for k in [1.0, 3.0] {
+            laws.camber_thrust_factor = k;
+            for gamma in [0.01f64, -0.01] {
+                let want = k * ca * l * gamma.sin() / (6.0 * r);
+                let op = OperatingPoint::new(0.0, 0.0, 1000.0, 30.0).with_camber(gamma);
+                for &name in ModelName::ALL {
+                    let p = laws.point(&base, &op, name.as_str()).unwrap();
+                    assert_eq!(p.op.camber, 0.0);
+                    let fy = p.finish(name.build(p.tire).evaluate(&p.op).unwrap()).fy;
+                    assert!(
+                        (fy - want).abs() < 0.01 * want.abs(),
+                        "{name:?} {gamma}: {fy} {want}"
+                    );
+                }
+            }
+        }
+        // The bare models still refuse camber; the laws refuse what the domain does.
+        let op = OperatingPoint::new(0.0, 0.0, 1000.0, 30.0).with_camber(0.02);
+        assert!(AnyModel::new(ModelName::ALL[0], base)
+            .evaluate(&op)
+            .is_err());
+        for bad in [f64::NAN, 1.6] {
+            assert!(laws.point(&base, &op.with_camber(bad), "m").is_err());
+        }
+        assert!(laws
+            .point(&base, &op.with_pressure(Some(-1.0)), "m")
+            .is_err());
+        // Conicity: Fy += c Fz xi_a/L.
+        laws.conicity = 0.01;
+        let op = OperatingPoint::new(0.0, 0.0, 1000.0, 30.0);
+        let p = laws.point(&base, &op, "m").unwrap();
+        let t = ModelName::ALL[0].build(p.tire).evaluate(&p.op).unwrap();
+        assert_eq!(p.finish(t).fy, t.fy + 0.01 * 1000.0 * t.adhesion_limit);
     }
 }

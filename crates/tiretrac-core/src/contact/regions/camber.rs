@@ -209,6 +209,35 @@ mod tests {
         assert!((half.fy - 0.5 * c.fy).abs() < 1e-12 * want);
     }
 
+    /// The equivalent slip angle of the operating-range laws gives the cambered field's
+    /// lateral force in complete adhesion, for braking, driving and both camber signs;
+    /// the moment it gives instead of the parabola's is `Fy_camber L / 6` (a linear
+    /// displacement's centroid a sixth of the length ahead of the centre).
+    #[test]
+    fn equivalent_slip_angle_gives_the_cambered_adhesion_force() {
+        use crate::types::range::camber_equivalent_slip_angle;
+        let tire = TireParams::fr70_14();
+        let (l, r) = (tire.contact_length(), 12.9);
+        for (sx, sy) in [(0.0, 0.0), (0.02, 0.01), (-0.05, -0.02), (0.1, 0.0)] {
+            for (gamma, k) in [(0.05, 1.0), (-0.03, 1.0), (0.04, 0.4), (0.02, 2.5)] {
+                let cambered = region(&tire, sx, sy, camber_curvature(gamma, r, 1.0 - k), 1.0);
+                let alpha = camber_equivalent_slip_angle(libm::atan(sy), sx, gamma, l, r, k);
+                let equivalent = region(&tire, sx, libm::tan(alpha), 0.0, 1.0);
+                let (c, e) = (cambered.integral(), equivalent.integral());
+                let scale = 1.0 + c.fy.abs();
+                assert!((c.fy - e.fy).abs() < 1e-10 * scale, "{sx} {sy} {gamma}");
+                assert!((c.fx - e.fx).abs() < 1e-10 * scale, "{sx} {sy} {gamma}");
+                if sx == 0.0 {
+                    let plain = region(&tire, sx, sy, 0.0, 1.0).integral();
+                    let thrust = c.fy - plain.fy;
+                    let extra = (e.mz - plain.mz).abs();
+                    assert!((extra - thrust.abs() * l / 6.0).abs() < 1e-9 * scale * l);
+                    assert!((c.mz - plain.mz).abs() < 1e-9 * scale * l);
+                }
+            }
+        }
+    }
+
     #[test]
     fn the_parabolic_limit_is_where_the_stress_meets_friction() {
         let tire = TireParams::fr70_14();
