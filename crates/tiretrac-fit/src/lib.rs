@@ -13,6 +13,9 @@
 //!   nine parameters, with an identifiability report, standard errors, correlations and
 //!   RMSE / nRMSE per channel; [`compare()`] ranks the models; [`cross_validate`] gives
 //!   held-out metrics by whole sweep segments;
+//! - [`range`]: one tyre over its operating range ([`fit_range`]): the tyre at its
+//!   reference condition and the operating-range laws fitted together on every row (all
+//!   loads, pressures and cambers);
 //! - [`jacobian`]: where the derivatives come from ([`JacobianSource`]): by default
 //!   [`ExactDerivatives`], the core's exact parameter derivatives (dual numbers);
 //!   [`CentralDifferences`] as a numerical alternative.
@@ -52,6 +55,7 @@ pub mod import;
 pub mod jacobian;
 pub mod param;
 pub mod procedures;
+pub mod range;
 pub mod synthetic;
 
 pub use compare::{compare, cross_validate, HeldOut, HeldOutChannel, Ranked};
@@ -62,3 +66,4 @@ pub use fit::{
 };
 pub use jacobian::{CentralDifferences, Evaluation, ExactDerivatives, JacobianSource};
 pub use param::{parse_param, Bound, Param};
+pub use range::{fit_range, RangeFitOptions, RangeFitResult, RangeParam};
