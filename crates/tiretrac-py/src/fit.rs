@@ -6,10 +6,13 @@
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
+use tiretrac_core::types::range::RangeLaws;
 use tiretrac_fit::procedures::{self, LinearPart, LinearPartOptions};
+use tiretrac_fit::range::{evaluate_range, Held};
 use tiretrac_fit::{
-    compare::HeldOut, cross_validate, fit, import, parse_param, Bound as ParamBound, Channel,
-    Columns, Dataset, FitError, FitOptions, FitResult, Param,
+    compare::HeldOut, cross_validate, fit, fit_range, import, parse_param, Bound as ParamBound,
+    Channel, Columns, Dataset, FitError, FitOptions, FitResult, Param, RangeFitOptions,
+    RangeFitResult, RangeParam,
 };
 
 use crate::error::CoreError;
@@ -576,6 +579,247 @@ pub fn fit_run<'py>(
     result_dict(py, &result, held)
 }
 
+/// The laws from a dict of their 14 parameters (every key required).
+fn laws_from(d: &Bound<'_, PyDict>) -> PyResult<RangeLaws> {
+    let mut v = [0.0; 14];
+    for (slot, p) in v.iter_mut().zip(RangeLaws::PARAMETERS.iter()) {
+        *slot = d
+            .get_item(p.name)?
+            .ok_or_else(|| PyFitError::new_err(format!("the laws have no '{}'", p.name)))?
+            .extract()?;
+    }
+    RangeLaws::new(RangeLaws::from_array(v)).map_err(|e| CoreError::from(e).into())
+}
+
+fn laws_dict<'py>(py: Python<'py>, laws: &RangeLaws) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (p, v) in RangeLaws::PARAMETERS.iter().zip(laws.to_array()) {
+        d.set_item(p.name, v)?;
+    }
+    Ok(d)
+}
+
+fn range_params(x: Option<Bound<'_, PyAny>>) -> PyResult<Option<Vec<RangeParam>>> {
+    x.map(|x| {
+        let names: Vec<String> = x.extract()?;
+        names
+            .iter()
+            .map(|n| RangeParam::parse(n).map_err(to_py))
+            .collect()
+    })
+    .transpose()
+}
+
+fn range_options(model: &str, o: &Bound<'_, PyDict>) -> PyResult<RangeFitOptions> {
+    let get = |k: &str| o.get_item(k).map(|v| v.filter(|v| !v.is_none()));
+    let initial = get("initial")?
+        .ok_or_else(|| PyFitError::new_err("options need 'initial'"))?
+        .cast::<PyTireParams>()?
+        .get()
+        .inner;
+    let laws = laws_from(
+        get("laws")?
+            .ok_or_else(|| PyFitError::new_err("options need 'laws'"))?
+            .cast::<PyDict>()?,
+    )?;
+    let mut f = RangeFitOptions::new(model, initial, laws);
+    if let Some(c) = get("channels")? {
+        let names: Vec<String> = c.extract()?;
+        f.channels = names
+            .iter()
+            .map(|n| Channel::from_name(n).map_err(to_py))
+            .collect::<PyResult<_>>()?;
+    }
+    f.free = range_params(get("free")?)?;
+    f.fixed = range_params(get("fixed")?)?.unwrap_or_default();
+    f.camber = get("camber")?.map(|a| array(&a)).transpose()?;
+    f.pressure = get("pressure")?.map(|a| array(&a)).transpose()?;
+    if let Some(g) = get("groups")? {
+        let g: Vec<i64> = g.extract()?;
+        f.groups = Some(
+            g.into_iter()
+                .map(|x| usize::try_from(x).unwrap_or(usize::MAX))
+                .collect(),
+        );
+    }
+    if let Some(x) = get("max_rows")? {
+        f.max_rows = x.extract()?;
+    }
+    if let Some(x) = get("patience")? {
+        f.patience = x.extract()?;
+    }
+    if let Some(x) = get("start_from_reference")? {
+        f.start_from_reference = x.extract()?;
+    }
+    Ok(f)
+}
+
+fn held_list<'py>(py: Python<'py>, held: &[Held]) -> PyResult<Bound<'py, PyList>> {
+    let out = PyList::empty(py);
+    for h in held {
+        let e = PyDict::new(py);
+        e.set_item("name", h.param.name())?;
+        e.set_item("value", h.value)?;
+        e.set_item("reason", &h.reason)?;
+        out.append(e)?;
+    }
+    Ok(out)
+}
+
+fn channel_dicts<'py>(
+    py: Python<'py>,
+    channels: &[tiretrac_fit::ChannelFit],
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for c in channels {
+        let e = PyDict::new(py);
+        e.set_item("rmse", c.rmse)?;
+        e.set_item("nrmse", opt_float(c.nrmse))?;
+        e.set_item("range", c.range)?;
+        d.set_item(c.channel.name(), e)?;
+    }
+    Ok(d)
+}
+
+fn range_result_dict<'py>(py: Python<'py>, r: &RangeFitResult) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("model", r.model)?;
+    d.set_item("params", PyTireParams::from(r.params))?;
+    d.set_item("laws", laws_dict(py, &r.laws)?)?;
+    d.set_item("free", r.free.iter().map(|p| p.name()).collect::<Vec<_>>())?;
+    let (values, stderr, bounds) = (PyDict::new(py), PyDict::new(py), PyDict::new(py));
+    for (k, p) in r.free.iter().enumerate() {
+        values.set_item(p.name(), r.values[k])?;
+        stderr.set_item(p.name(), opt_float(r.stderr[k]))?;
+        bounds.set_item(p.name(), (r.bounds[k].lower, r.bounds[k].upper))?;
+    }
+    d.set_item("values", values)?;
+    d.set_item("stderr", stderr)?;
+    d.set_item("bounds", bounds)?;
+    let corr: Vec<Vec<Option<f64>>> = r
+        .correlation
+        .iter()
+        .map(|row| row.iter().map(|v| opt_float(*v)).collect())
+        .collect();
+    d.set_item("correlation", corr)?;
+    d.set_item("held", held_list(py, &r.held)?)?;
+    d.set_item("undetermined", held_list(py, &r.undetermined)?)?;
+    d.set_item("pooled", channel_dicts(py, &r.channels)?)?;
+    let mean = PyDict::new(py);
+    for (c, v) in &r.mean_group_nrmse {
+        mean.set_item(c.name(), opt_float(*v))?;
+    }
+    d.set_item("mean_group_nrmse", mean)?;
+    let groups = PyList::empty(py);
+    for g in &r.groups {
+        let e = PyDict::new(py);
+        e.set_item("group", g.group)?;
+        e.set_item("rows", g.rows)?;
+        e.set_item("load", g.load)?;
+        e.set_item("pressure", g.pressure)?;
+        e.set_item("camber", g.camber)?;
+        e.set_item("channels", channel_dicts(py, &g.channels)?)?;
+        groups.append(e)?;
+    }
+    d.set_item("groups", groups)?;
+    d.set_item("reference_group", r.reference_group)?;
+    d.set_item("cost", r.cost)?;
+    d.set_item("rows", r.rows)?;
+    d.set_item("rows_fitted", r.rows_fitted)?;
+    d.set_item("iterations", r.iterations)?;
+    d.set_item("evaluations", r.evaluations)?;
+    d.set_item("converged", r.converged)?;
+    d.set_item("termination", &r.termination)?;
+    Ok(d)
+}
+
+/// Fit ``model`` over its operating range to report-frame ``data`` (dict of arrays as
+/// for :func:`fit_run`) with ``options`` (dict: ``initial`` TireParams at the reference
+/// condition, ``laws`` dict of the 14 law parameters (start values; the reference load
+/// and the nominal pressure), ``channels``, ``free``, ``fixed`` (tyre or law parameter
+/// names), ``camber``, ``pressure`` arrays (one per row), ``groups`` (int per row, -1: no
+/// group), ``max_rows``, ``patience``, ``start_from_reference``). The GIL is released
+/// while fitting. Returns a dict (see ``tiretrac.fitting.RangeFit``).
+#[pyfunction]
+pub fn fit_range_run<'py>(
+    py: Python<'py>,
+    model: &str,
+    data: &Bound<'py, PyDict>,
+    options: &Bound<'py, PyDict>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (ds, excluded) = Dataset::new(columns(data)?).map_err(to_py)?;
+    if let Some(e) = excluded.first() {
+        return Err(PyFitError::new_err(format!("row {}: {}", e.row, e.reason)));
+    }
+    let opts = range_options(model, options)?;
+    let result = py.detach(move || fit_range(&ds, &opts)).map_err(to_py)?;
+    range_result_dict(py, &result)
+}
+
+/// ``model`` with the tyre ``tire`` at the reference condition and the laws ``laws``
+/// (dict) at the report-frame rows of ``data`` (``sx, alpha, fz, v`` and optional
+/// ``camber``, ``pressure``): a dict ``fx, fy`` (and ``mz`` where the model has one) of
+/// arrays. The GIL is released; rows are evaluated in parallel.
+#[pyfunction]
+pub fn fit_range_evaluate<'py>(
+    py: Python<'py>,
+    model: &str,
+    tire: &Bound<'py, PyTireParams>,
+    laws: &Bound<'py, PyDict>,
+    data: &Bound<'py, PyDict>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let name: tiretrac_core::ModelName = tiretrac_fit::resolve(model)
+        .map_err(to_py)?
+        .parse()
+        .map_err(|_| PyFitError::new_err(format!("unknown model '{model}'")))?;
+    let tire = tire.get().inner;
+    let laws = laws_from(laws)?;
+    let need = |k: &str| -> PyResult<Vec<f64>> {
+        opt_array(data, k)?
+            .ok_or_else(|| PyFitError::new_err(format!("the data have no {k} column")))
+    };
+    let (sx, alpha, fz, v) = (need("sx")?, need("alpha")?, need("fz")?, need("v")?);
+    let n = sx.len();
+    let camber = opt_array(data, "camber")?;
+    let pressure = opt_array(data, "pressure")?;
+    for (k, len) in [
+        ("alpha", alpha.len()),
+        ("fz", fz.len()),
+        ("v", v.len()),
+        ("camber", camber.as_ref().map_or(n, Vec::len)),
+        ("pressure", pressure.as_ref().map_or(n, Vec::len)),
+    ] {
+        if len != n {
+            return Err(PyFitError::new_err(format!(
+                "{k} has {len} rows, sx has {n}"
+            )));
+        }
+    }
+    let ops: Vec<tiretrac_core::OperatingPoint> = (0..n)
+        .map(|i| {
+            tiretrac_core::OperatingPoint::new(sx[i], alpha[i], fz[i], v[i])
+                .with_camber(camber.as_ref().map_or(0.0, |c| c[i]))
+                .with_pressure(pressure.as_ref().map(|p| p[i]))
+        })
+        .collect();
+    let has_moment = tiretrac_core::TractionModel::has_aligning_moment(&name.build(tire));
+    let channels: Vec<Channel> = if has_moment {
+        vec![Channel::Fx, Channel::Fy, Channel::Mz]
+    } else {
+        vec![Channel::Fx, Channel::Fy]
+    };
+    let nc = channels.len();
+    let mut out = vec![0.0; n * nc];
+    py.detach(|| evaluate_range(name, &tire, &laws, &ops, &channels, &mut out))
+        .map_err(to_py)?;
+    let d = PyDict::new(py);
+    for (c, ch) in channels.iter().enumerate() {
+        let col: Vec<f64> = out.iter().skip(c).step_by(nc).copied().collect();
+        d.set_item(ch.name(), PyArray1::from_vec(py, col))?;
+    }
+    Ok(d)
+}
+
 /// Add the functions and the exception to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("FitError", m.py().get_type::<PyFitError>())?;
@@ -589,5 +833,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit_traction_stiffness, m)?)?;
     m.add_function(wrap_pyfunction!(fit_over_the_road, m)?)?;
     m.add_function(wrap_pyfunction!(fit_run, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_range_run, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_range_evaluate, m)?)?;
     Ok(())
 }

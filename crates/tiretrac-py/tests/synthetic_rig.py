@@ -44,8 +44,9 @@ def forces(sx, alpha, fz, pressure=P0, camber=0.0):
     ky = 15.0 * FZ0 * np.sin(2.0 * np.arctan(fz / (1.6 * FZ0))) * (1.0 + 0.3 * dp)
     cy, ey = 1.3, -0.6
     by = ky / (cy * muy * fz)
-    # camber thrust: a horizontal shift of the slip angle
-    shift = 0.8 * camber * fz / ky
+    # camber thrust toward the lean (report +y for camber > 0, as a negative slip angle):
+    # a horizontal shift of the slip angle
+    shift = -0.8 * camber * fz / ky
     fy0 = -magic(alpha + shift, by, cy, muy * fz, ey)
     # combined slip weighting (MF 5.2 cosine form)
     gx = np.cos(1.0 * np.arctan(12.0 * np.cos(np.arctan(10.0 * alpha)) * alpha))
@@ -96,6 +97,42 @@ def programme(
             cols["fz"].append(f + w * (e - f))
             cols["pressure"].append(p + w * (q - p))
             cols["camber"].append(g + w * (h - g))
+    out = {k: np.concatenate(v) for k, v in cols.items()}
+    out["v"] = np.full(out["sx"].shape, 10.0)
+    fx, fy, mz = forces(out["sx"], out["alpha"], out["fz"], out["pressure"], out["camber"])
+    for k, x in (("fx", fx), ("fy", fy), ("mz", mz)):
+        out[k] = x + noise * np.ptp(x) * rng.standard_normal(x.shape)
+    return out
+
+
+def steady_programme(
+    loads=(1000.0, 2500.0, 4000.0, 5500.0),
+    pressures=(P0,),
+    cambers=(0.0,),
+    alphas_deg=(0.0, 3.0, 6.0),
+    noise=0.005,
+    seed=0,
+):
+    """Steady sweeps of a flat-track programme at every load, pressure and camber: a
+    cornering sweep (``alpha`` -12..12 deg, 49 points) and drive/brake sweeps (``sx``
+    -0.25..0.25, 41 points) at each slip angle of ``alphas_deg``, with Gaussian noise of
+    ``noise`` times each channel's range. Returns the columns of :func:`programme`."""
+    rng = np.random.default_rng(seed)
+    cols = {k: [] for k in ("sx", "alpha", "fz", "pressure", "camber")}
+    for p in pressures:
+        for g in cambers:
+            for f in loads:
+                a = np.deg2rad(np.linspace(-12.0, 12.0, 49))
+                sweeps = [(np.zeros_like(a), a)]
+                for ad in alphas_deg:
+                    s = np.linspace(-0.25, 0.25, 41)
+                    sweeps.append((s, np.full(s.shape, np.deg2rad(ad))))
+                for s, al in sweeps:
+                    cols["sx"].append(s)
+                    cols["alpha"].append(al)
+                    cols["fz"].append(f * (1.0 + 0.005 * rng.standard_normal(s.shape)))
+                    cols["pressure"].append(p * (1.0 + 0.003 * rng.standard_normal(s.shape)))
+                    cols["camber"].append(g + np.deg2rad(0.02) * rng.standard_normal(s.shape))
     out = {k: np.concatenate(v) for k, v in cols.items()}
     out["v"] = np.full(out["sx"].shape, 10.0)
     fx, fy, mz = forces(out["sx"], out["alpha"], out["fz"], out["pressure"], out["camber"])

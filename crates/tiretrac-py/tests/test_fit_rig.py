@@ -165,7 +165,7 @@ def test_group_by_combinations_clean_sorted_labels() -> None:
     assert fitting.data.clean_labels([1000.04, 1000.06]) == (1000.0, 1000.1)
     assert fitting.data.clean_labels([-0.0349066, -3.7e-06]) == (-0.03491, 0.0)
     # a fit over several camber or pressure levels is refused, a grouped one runs
-    with pytest.raises(fitting.FitError, match="models have no camber input"):
+    with pytest.raises(fitting.FitError, match="one-tyre fit has no camber law"):
         tt.fit(d, "hsri_nbs_1", channels=["fy"])
     one = d.subset(
         (d.levels("camber").ids == 0) & (d.levels("pressure").ids == 1)

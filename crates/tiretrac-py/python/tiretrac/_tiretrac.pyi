@@ -768,6 +768,19 @@ def fit_over_the_road(flat_bed: float, reduction: float) -> float:
 def fit_run(model: str, data: dict[str, Any], options: dict[str, Any]) -> dict[str, Any]:
     """Fit ``model`` to report-frame ``data`` with ``options`` (GIL released)."""
 
+def fit_range_run(model: str, data: dict[str, Any], options: dict[str, Any]) -> dict[str, Any]:
+    """Fit ``model`` over its operating range to report-frame ``data`` with ``options``
+    (``initial``, ``laws``, ``channels``, ``free``, ``fixed``, ``camber``, ``pressure``,
+    ``groups``, ``max_rows``, ``patience``, ``start_from_reference``; GIL released); the
+    public interface is :func:`tiretrac.fitting.fit_operating_range`."""
+
+def fit_range_evaluate(
+    model: str, tire: TireParams, laws: dict[str, float], data: dict[str, Any]
+) -> dict[str, np.ndarray]:
+    """``fx``, ``fy`` (and ``mz``) of ``model`` with the tyre ``tire`` at the reference
+    condition and the operating-range ``laws`` at the report-frame rows of ``data``
+    (``sx, alpha, fz, v``, optional ``camber``, ``pressure``); in parallel, GIL released."""
+
 @final
 class UnitSystem:
     """A unit system of the fitting crate: ``"si"`` (N, m, m/s) or ``"report"`` (the

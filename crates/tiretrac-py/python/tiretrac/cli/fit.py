@@ -189,6 +189,25 @@ def add_fit(subparsers: Any) -> None:
         "such as 'load,pressure,camber', or a CSV column",
     )
     p.add_argument(
+        "--operating-range",
+        action="store_true",
+        help="fit one tyre and one set of operating-range laws (load, pressure, camber) "
+        "on every row, all groups at once; --fix and --free also take law parameters",
+    )
+    p.add_argument(
+        "--max-rows",
+        type=int,
+        default=20_000,
+        help="with --operating-range: rows the optimiser uses at most, an even subsample "
+        "(0: all; the metrics use every row) (default: %(default)s)",
+    )
+    p.add_argument(
+        "--save",
+        default=None,
+        metavar="FILE.json",
+        help="with --operating-range: also write the fitted tyre and laws (RangeFit.save)",
+    )
+    p.add_argument(
         "--over-the-road",
         type=float,
         default=None,
@@ -283,6 +302,10 @@ def run_fit(args: argparse.Namespace, out: IO[str]) -> int:
     )
     initial = units.tire() if args.tire is None else load_tire(args.tire, units)[0]
     fix = _parse_fix(args.fix)
+    if args.operating_range:
+        return _run_operating_range(args, data, initial, fix, units, out)
+    if args.save is not None:
+        raise FitError("--save: only with --operating-range (a one-tyre fit: --format json)")
     for k in fix:
         if k not in TireParams.FIELDS:
             raise FitError(
@@ -390,4 +413,60 @@ def run_fit(args: argparse.Namespace, out: IO[str]) -> int:
 
         matplotlib.use("Agg")
         result.plot(args.plot)
+    return 0
+
+
+def _run_operating_range(
+    args: argparse.Namespace,
+    data: FitData,
+    initial: TireParams,
+    fix: dict[str, float | None],
+    units: UnitSystem,
+    out: IO[str],
+) -> int:
+    """``tiretrac fit --operating-range``: one tyre and its laws on every row."""
+    for flag, value in (
+        ("--group-by", args.group_by),
+        ("--bounds", args.bounds),
+        ("--scales", args.scales),
+        ("--plot", args.plot),
+    ):
+        if value is not None:
+            raise FitError(f"{flag} does not apply to --operating-range")
+    channels = [c.strip() for c in args.channels.split(",") if c.strip()]
+    free = None if args.free is None else [x.strip() for x in args.free.split(",") if x.strip()]
+    result = fit(
+        data,
+        args.model,
+        operating_range=True,
+        channels=channels,
+        fix=fix or None,
+        initial=initial,
+        free=free,
+        max_rows=args.max_rows,
+    )
+    if args.save is not None:
+        result.save(args.save)
+    levels = [
+        data.levels(k) for k in LEVEL_KEYS if k == "load" or getattr(data, k) is not None
+    ]
+    if args.format == "json":
+        obj = result.to_dict()
+        obj["levels"] = {
+            lv.name: {"centres": list(lv.labels), "counts": list(lv.counts)} for lv in levels
+        }
+        obj["data"] = {
+            "file": str(args.data),
+            "rows": len(data) + len(data.excluded),
+            "used": len(data),
+            "excluded": len(data.excluded),
+            "units": units.value,
+        }
+        json.dump(_clean(obj), out, indent=2, allow_nan=False)
+        out.write("\n")
+    else:
+        out.write(result.report() + "\n")
+        out.write("\nlevels of the data (density clustering; centre and rows):\n")
+        for lv in levels:
+            out.write(f"  {lv.describe()}\n")
     return 0

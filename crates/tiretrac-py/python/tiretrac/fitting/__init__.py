@@ -32,17 +32,24 @@ records, end of the linear part detected) and :func:`over_the_road` (the report'
 reduction, an explicit option).
 
 Many fits (tyres, pressures, loads) run in parallel through :func:`fit_many` on a
-``concurrent.futures`` executor: a local process pool by default, or any executor with
-``submit`` (for example ``dask.distributed.Client(...).get_executor()``). The pool's
-processes are started with ``spawn``, not ``fork``: a forked child of a process whose
-Rust thread pool is running inherits the pool's state without its threads, and hangs.
+``concurrent.futures`` executor: a local thread pool by default (the fits run in Rust with
+the GIL released, so a plain script needs no ``__main__`` guard), ``"process"`` for a
+``spawn`` process pool, or any executor with ``submit`` (for example
+``dask.distributed.Client(...).get_executor()``).
+
+One tyre over a whole test programme (all loads, pressures and cambers with one parameter
+set of the core's operating-range laws): ``fit(data, model, operating_range=True)``
+(:func:`fit_operating_range`, a :class:`RangeFit` with ``free``, ``predict``, ``report``,
+``save``).
 
 Jacobians: the core's exact parameter derivatives (dual numbers);
-:attr:`FitResult.jacobian` names the source (``"exact"``).
+:attr:`FitResult.jacobian` names the source (``"exact"``). The operating-range fit takes
+central differences of the whole chain (laws, camber, model), in parallel over the rows.
 
 The package's modules: ``data`` (:class:`FitData` and its import), ``procedures`` (the
 report's identification procedures), ``api`` (:func:`fit`, :func:`compare`,
-:func:`fit_many`), ``parallel`` (running the jobs in a process or on an executor),
+:func:`fit_many`), ``range`` (:func:`fit_operating_range`, :class:`RangeFit`),
+``parallel`` (running the jobs in a process or on an executor),
 ``results`` (:class:`FitResult`, :class:`GroupedFit`, :class:`Comparison`), ``report``
 (their text reports, JSON objects and tables) and ``plot``; the ``tiretrac fit`` command
 is :mod:`tiretrac.cli.fit`.
@@ -67,6 +74,7 @@ from .procedures import (
     cornering_stiffness,
     over_the_road,
 )
+from .range import LAW_PARAMETERS, RangeFit, default_laws, fit_operating_range
 from .results import Comparison, FitResult, GroupedFit
 
 __all__ = [
@@ -78,13 +86,17 @@ __all__ = [
     "FitError",
     "FitResult",
     "GroupedFit",
+    "LAW_PARAMETERS",
+    "RangeFit",
     "Stiffness",
     "braking_stiffness",
     "carcass_stiffness",
     "compare",
     "cornering_stiffness",
+    "default_laws",
     "fit",
     "fit_many",
+    "fit_operating_range",
     "from_arrays",
     "from_pandas",
     "load_csv",

@@ -14,6 +14,7 @@ from .. import _tiretrac
 from .._tiretrac import MODEL_NAMES, FitError, TireParams
 from .data import CHANNELS, FitData
 from .parallel import Progress, run_jobs
+from .range import RangeFit, fit_operating_range
 from .results import Comparison, FitResult, GroupedFit
 
 #: Default number of held-out folds of :func:`fit` and ``tiretrac fit --kfold``: none.
@@ -216,7 +217,11 @@ def fit(
     executor: cf.Executor | str | None = None,
     max_workers: int | None = None,
     progress: Progress | None = None,
-) -> FitResult | GroupedFit | Comparison:
+    operating_range: bool = False,
+    laws: Mapping[str, float] | None = None,
+    radius: float | None = None,
+    max_rows: int = 20_000,
+) -> FitResult | GroupedFit | Comparison | RangeFit:
     """Fit ``model`` (a registry or report name; ``"all"``: every model, ranked) to
     ``data``.
 
@@ -241,16 +246,41 @@ def fit(
       ``"camber"``, a tuple of these (every combination of levels, e.g.
       ``("load", "pressure", "camber")``), ``"column"`` (the ``group`` column) or labels
       per row: one fit per group (:class:`GroupedFit`, groups in sorted label order).
-      The models have no camber or pressure input yet: data with several camber or
-      pressure levels in one fitted group are refused (group by them).
+      A one-tyre fit has no camber or pressure law: data with several camber or
+      pressure levels in one fitted group are refused (group by them, or fit with
+      ``operating_range=True``).
     - ``executor``, ``max_workers``, ``progress``: as in :func:`fit_many` (several groups
       or models run on a local thread pool by default; no ``__main__`` guard needed).
 
-    Returns a :class:`FitResult` (one model, no groups), a :class:`GroupedFit` or a
-    :class:`Comparison` (``model="all"``). Raises :class:`FitError` (unknown model,
+    - ``operating_range=True``: one tyre and one set of operating-range laws over every
+      row, all loads, pressures and cambers at once (:func:`fit_operating_range`, which
+      takes ``channels``, ``fix``, ``free``, ``initial``, ``laws``, ``radius``,
+      ``max_rows`` and ``relative_gap``; returns a :class:`RangeFit`).
+
+    Returns a :class:`FitResult` (one model, no groups), a :class:`GroupedFit`, a
+    :class:`Comparison` (``model="all"``) or a :class:`RangeFit`
+    (``operating_range=True``). Raises :class:`FitError` (unknown model,
     parameter or channel, too little data, a constant channel, ...) or the core's
     ``ParameterError``.
     """
+    if operating_range:
+        if group_by is not None:
+            raise FitError(
+                "operating_range=True fits every group with one parameter set; "
+                "group_by does not apply"
+            )
+        return fit_operating_range(
+            data,
+            model,
+            channels=channels,
+            fix=fix,
+            free=free,
+            initial=initial,
+            laws=laws,
+            radius=radius,
+            max_rows=max_rows,
+            relative_gap=relative_gap,
+        )
     task = {
         "data": data,
         "model": model,
@@ -272,8 +302,8 @@ def fit(
 
 
 def _one_level(data: FitData, group: Any) -> None:
-    """Refuse data whose camber or pressure holds more than one level: the models take
-    neither yet, so a fit would average over them without saying so."""
+    """Refuse data whose camber or pressure holds more than one level: a one-tyre fit
+    takes neither, so it would average over them without saying so."""
     for name in ("camber", "pressure"):
         if getattr(data, name) is None or len(data) == 0:
             continue
@@ -281,10 +311,10 @@ def _one_level(data: FitData, group: Any) -> None:
         if len(levels) > 1:
             where = "" if group is None else f" (group {group})"
             raise FitError(
-                f"the data{where} hold {levels.describe()}; the models have no {name} "
-                f"input yet: fit one level at a time with group_by=\"{name}\" (or "
-                f"group_by=(\"load\", \"pressure\", \"camber\")), or select one level "
-                "with data.subset(...)"
+                f"the data{where} hold {levels.describe()}; a one-tyre fit has no {name} "
+                f"law: fit the operating range (operating_range=True), one level at a time "
+                f"with group_by=\"{name}\" (or group_by=(\"load\", \"pressure\", \"camber\")), "
+                "or select one level with data.subset(...)"
             )
 
 

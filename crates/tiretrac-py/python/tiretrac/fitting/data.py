@@ -101,11 +101,12 @@ class FitData:
     lists ``(row, reason)`` of the rows left out (non-finite, missing, outside the
     models' domain).
 
-    The models take no camber or pressure yet: both are data columns, group keys
-    (``groups("camber")``, ``groups(("load", "pressure", "camber"))``) and part of
-    :meth:`arrays` (the columns the Rust fit reads), and a fit of data that hold more
-    than one camber or pressure level is refused (:func:`~tiretrac.fitting.fit`
-    asks to group by them)."""
+    Camber and pressure are data columns, group keys (``groups("camber")``,
+    ``groups(("load", "pressure", "camber"))``) and part of :meth:`arrays` (the columns
+    the Rust fit reads): the operating-range fit (``fit(..., operating_range=True)``)
+    evaluates every row at its own, and a one-tyre fit of data that hold more than one
+    camber or pressure level is refused (:func:`~tiretrac.fitting.fit` asks to group by
+    them)."""
 
     sx: np.ndarray
     alpha: np.ndarray

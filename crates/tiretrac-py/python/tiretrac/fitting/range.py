@@ -1,0 +1,429 @@
+"""One tyre over its operating range: :func:`fit_operating_range` (``tt.fit(...,
+operating_range=True)``) fits the tyre at a reference condition and the core's
+operating-range laws (load, inflation pressure, camber; ``RangeLaws`` of
+``tiretrac-core``) as one parameter set on every row, and :class:`RangeFit` predicts any
+data with them.
+
+The fit runs in Rust (``tiretrac_fit::range``, GIL released): the group of rows nearest
+the reference condition is fitted alone first (the tyre's parameters there), then one
+bounded Levenberg-Marquardt run fits the free tyre and law parameters over all rows (an
+even subsample of at most ``max_rows``, reported as :attr:`RangeFit.rows_fitted`).
+Groups are the load x pressure x camber levels of :meth:`FitData.levels`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import _tiretrac
+from .._tiretrac import FitError, TireParams
+from ..units import UnitSystem
+from .data import CHANNELS, LEVEL_KEYS, FitData
+
+__all__ = ["LAW_PARAMETERS", "RangeFit", "default_laws", "fit_operating_range"]
+
+#: The 14 law parameters, in the core's order (``RangeLaws::PARAMETERS``).
+LAW_PARAMETERS = (
+    "reference_load",
+    "nominal_pressure",
+    "radius",
+    "vertical_stiffness",
+    "vertical_inflation_share",
+    "braking_compliance_share",
+    "cornering_compliance_share",
+    "static_friction_saturation",
+    "sliding_friction_saturation",
+    "carcass_inflation_share",
+    "ply_steer",
+    "conicity",
+    "camber_thrust_factor",
+    "friction_pressure_slope",
+)
+
+#: Share parameters' start values: the FR70-14 worked example's
+#: (``RangeLaws::fr70_14``, ``docs/derivations/10-operating-range.md``).
+_START_SHARES = {
+    "vertical_inflation_share": 0.85,
+    "braking_compliance_share": 0.7,
+    "cornering_compliance_share": 0.7,
+    "static_friction_saturation": 0.2,
+    "sliding_friction_saturation": 0.2,
+    "carcass_inflation_share": 0.5,
+    "ply_steer": 0.0,
+    "conicity": 0.0,
+    "camber_thrust_factor": 1.0,
+    "friction_pressure_slope": 0.0,
+}
+
+#: Reference deflection over the radius assumed for the start laws (a loaded tyre
+#: deflects by about a tenth of its radius): ``kz0 = Fz0 / (0.1 R)``, and without a given
+#: radius ``R = L0 / (2 sqrt(0.2 - 0.01))``, the radius whose 10 % chord is the start
+#: contact length ``L0``.
+_DEFLECTION_SHARE = 0.1
+
+#: Nominal pressure used when the data have no pressure column (the pressure laws are
+#: then unused): 2 bar in SI units, 29 psi in report units.
+_NO_PRESSURE = {UnitSystem.SI: 2.0e5, UnitSystem.REPORT: 29.0}
+
+
+def default_laws(
+    reference_load: float,
+    nominal_pressure: float,
+    contact_length: float,
+    radius: float | None = None,
+) -> dict[str, float]:
+    """Start laws for a tyre whose parameters hold at ``(reference_load,
+    nominal_pressure)`` with contact length ``contact_length`` there: the FR70-14
+    example's shares (stiffnesses ``~Fz^0.3``, friction ``~Fz^-0.1``, the thin-disc
+    camber thrust, no offsets) and a reference deflection of a tenth of ``radius``
+    (default: the radius whose 10 % chord is ``contact_length``)."""
+    d = _DEFLECTION_SHARE
+    r = float(radius) if radius is not None else contact_length / (2 * math.sqrt(2 * d - d * d))
+    laws = {
+        "reference_load": float(reference_load),
+        "nominal_pressure": float(nominal_pressure),
+        "radius": r,
+        "vertical_stiffness": float(reference_load) / (d * r),
+    }
+    laws.update(_START_SHARES)
+    return laws
+
+
+def _level_groups(data: FitData, relative_gap: float) -> tuple[np.ndarray, dict[str, Any]]:
+    """Group id per row (-1: transition samples, a combination with under 2 % of the
+    rows of the largest) and the levels found."""
+    keys = [k for k in LEVEL_KEYS if k == "load" or getattr(data, k) is not None]
+    levels = {k: data.levels(k, relative_gap if k == "load" else None) for k in keys}
+    combos = list(zip(*(levels[k].ids.tolist() for k in keys)))
+    counts: dict[tuple[int, ...], int] = {}
+    for c in combos:
+        counts[c] = counts.get(c, 0) + 1
+    largest = max(counts.values(), default=0)
+    ids = {c: i for i, c in enumerate(sorted(c for c, n in counts.items() if n >= 0.02 * largest))}
+    groups = np.array([ids.get(c, -1) for c in combos], dtype=np.int64)
+    return groups, levels
+
+
+def _middle(centres: Sequence[float]) -> float:
+    """The middle level (the lower of the two middle ones for an even count)."""
+    s = sorted(centres)
+    return float(s[(len(s) - 1) // 2])
+
+
+@dataclass(frozen=True)
+class RangeFit:
+    """One tyre fitted over its operating range (:func:`fit_operating_range`).
+
+    - ``model``: registry name; ``params``: the tyre at the reference condition
+      (``laws["reference_load"]``, ``laws["nominal_pressure"]``, zero camber);
+      ``laws``: the 14 law parameters (:data:`LAW_PARAMETERS`).
+    - ``free``: names of the fitted parameters (tyre and law), ``values``, ``stderr``
+      (``None`` at a bound or for a singular information matrix), ``bounds``,
+      ``correlation`` (matrix in the order of ``free``); ``held``: parameters held for
+      want of influence (or beyond 15), ``undetermined``: fitted ones at a bound or
+      correlated beyond 0.999 with another, each ``{"name", "value", "reason"}``.
+    - ``pooled``: per channel ``{"rmse", "nrmse", "range"}`` over every row (nRMSE
+      relative to the whole range); ``groups``: per load x pressure x camber group its
+      ``load``, ``pressure``, ``camber`` (means), ``rows`` and per-channel metrics
+      (nRMSE relative to the group's own range); ``mean_group_nrmse``: their mean per
+      channel.
+    - ``rows``, ``rows_fitted`` (the optimiser's even subsample), ``iterations``,
+      ``evaluations``, ``converged``, ``termination``; ``levels``: the levels found
+      (``FitData.levels`` per held variable); ``data``: the fitted data.
+    """
+
+    model: str
+    params: TireParams
+    laws: dict[str, float]
+    free: list[str]
+    values: dict[str, float]
+    stderr: dict[str, float | None]
+    bounds: dict[str, tuple[float, float]]
+    correlation: list[list[float | None]]
+    held: list[dict[str, Any]]
+    undetermined: list[dict[str, Any]]
+    pooled: dict[str, dict[str, Any]]
+    groups: list[dict[str, Any]]
+    mean_group_nrmse: dict[str, float | None]
+    rows: int
+    rows_fitted: int
+    iterations: int
+    evaluations: int
+    converged: bool
+    termination: str
+    units: UnitSystem = UnitSystem.SI
+    levels: dict[str, Any] = field(default_factory=dict)
+    data: FitData | None = field(default=None, repr=False, compare=False)
+
+    @property
+    def nrmse(self) -> dict[str, float | None]:
+        """Mean over the groups of the per-group nRMSE, per channel."""
+        return dict(self.mean_group_nrmse)
+
+    def predict(
+        self, data: FitData | None = None, *, convention: str | None = None
+    ) -> dict[str, np.ndarray]:
+        """Model ``fx``, ``fy`` (and ``mz`` where the model has one) at every row of
+        ``data`` (default: the fitted data) with the fitted tyre and laws, each row at
+        its own load, pressure (nominal without a pressure column) and camber (0
+        without one). Report frame, in ``data``'s units; ``convention`` (e.g.
+        ``"sae-j670"``, ``"iso8855"``) gives the forces in that frame instead."""
+        d = self.data if data is None else data
+        if d is None:
+            raise FitError("no data to predict at")
+        if not isinstance(d, FitData):
+            raise TypeError(f"data must be a FitData, not {type(d).__name__}")
+        if d.units != self.units:
+            raise FitError(
+                f"the data are in {d.units.value} units, the fit in {self.units.value}: "
+                "import them in the fit's units"
+            )
+        out = _tiretrac.fit_range_evaluate(self.model, self.params, self.laws, d.arrays())
+        res = {k: np.asarray(v) for k, v in out.items()}
+        if convention is None:
+            return res
+        from ..conventions import from_report
+
+        # The names of load_csv: "-" read as "_" ("sae-j670").
+        name = convention.replace("-", "_")
+        flipped = from_report(name, {"fx": res["fx"], "fy": res["fy"], "mz": res.get("mz")})
+        return {k: np.asarray(flipped[k]) for k in res}
+
+    def to_dict(self) -> dict[str, Any]:
+        """A JSON-ready dict: model, units, tyre (``params``), laws, the fitted
+        parameters with standard errors and bounds, held and undetermined parameters,
+        pooled and per-group metrics, and the run."""
+        return {
+            "model": self.model,
+            "units": self.units.value,
+            "params": self.params.to_dict(),
+            "laws": dict(self.laws),
+            "free": list(self.free),
+            "values": dict(self.values),
+            "stderr": dict(self.stderr),
+            "bounds": {k: list(v) for k, v in self.bounds.items()},
+            "correlation": self.correlation,
+            "held": self.held,
+            "undetermined": self.undetermined,
+            "pooled": self.pooled,
+            "groups": self.groups,
+            "mean_group_nrmse": self.mean_group_nrmse,
+            "rows": self.rows,
+            "rows_fitted": self.rows_fitted,
+            "iterations": self.iterations,
+            "evaluations": self.evaluations,
+            "converged": self.converged,
+            "termination": self.termination,
+        }
+
+    def save(self, path: str | os.PathLike[str]) -> Path:
+        """Write :meth:`to_dict` as JSON to ``path``; :meth:`load` reads it back (the
+        tyre and laws exactly: JSON floats round-trip). Returns the path."""
+        p = Path(path)
+        p.write_text(json.dumps(self.to_dict(), indent=2) + "\n", encoding="utf-8")
+        return p
+
+    @staticmethod
+    def load(path: str | os.PathLike[str]) -> RangeFit:
+        """A fit written by :meth:`save` (without its data: pass data to
+        :meth:`predict`)."""
+        d = json.loads(Path(path).read_text(encoding="utf-8"))
+        try:
+            return RangeFit(
+                model=d["model"],
+                params=TireParams(**d["params"]),
+                laws={k: float(d["laws"][k]) for k in LAW_PARAMETERS},
+                free=list(d["free"]),
+                values=dict(d["values"]),
+                stderr=dict(d["stderr"]),
+                bounds={k: (float(v[0]), float(v[1])) for k, v in d["bounds"].items()},
+                correlation=d["correlation"],
+                held=d["held"],
+                undetermined=d["undetermined"],
+                pooled=d["pooled"],
+                groups=d["groups"],
+                mean_group_nrmse=d["mean_group_nrmse"],
+                rows=int(d["rows"]),
+                rows_fitted=int(d["rows_fitted"]),
+                iterations=int(d["iterations"]),
+                evaluations=int(d["evaluations"]),
+                converged=bool(d["converged"]),
+                termination=str(d["termination"]),
+                units=UnitSystem.parse(d["units"]),
+            )
+        except (KeyError, TypeError, IndexError) as e:
+            raise FitError(f"{path}: not a saved operating-range fit ({e})") from None
+
+    def report(self) -> str:
+        """A text report: parameters with standard errors, held and undetermined ones
+        with the reasons, metrics pooled and per group, and the run."""
+        lines = [
+            f"{self.model} over its operating range: {self.rows} rows "
+            f"({self.rows_fitted} fitted), {len(self.groups)} groups, "
+            f"{len(self.free)} free parameters",
+            f"reference: Fz0 = {self.laws['reference_load']:g}, "
+            f"p0 = {self.laws['nominal_pressure']:g}, camber 0",
+            "",
+            f"{'parameter':<30} {'value':>14} {'stderr':>12}",
+        ]
+        for name in self.free:
+            se = self.stderr.get(name)
+            lines.append(
+                f"{name:<30} {self.values[name]:>14.6g} "
+                f"{'-' if se is None else format(se, '.3g'):>12}"
+            )
+        for title, entries in (("held", self.held), ("undetermined", self.undetermined)):
+            for h in entries:
+                lines.append(f"{title}: {h['name']} = {h['value']:.6g} ({h['reason']})")
+        lines.append("")
+        chans = list(self.pooled)
+        lines.append(f"{'group (load, pressure, camber)':<40} {'rows':>6} " + " ".join(
+            f"{'nrmse ' + c:>11}" for c in chans))
+        for g in self.groups:
+            p = "-" if g["pressure"] is None else f"{g['pressure']:.4g}"
+            where = f"{g['load']:.4g}, {p}, {math.degrees(g['camber']):.2f} deg"
+            cells = " ".join(
+                f"{_fmt(g['channels'][c]['nrmse']):>11}" for c in chans
+            )
+            lines.append(f"{where:<40} {g['rows']:>6} {cells}")
+        lines.append(
+            f"{'mean over the groups':<40} {'':>6} "
+            + " ".join(f"{_fmt(self.mean_group_nrmse.get(c)):>11}" for c in chans)
+        )
+        lines.append(
+            f"{'pooled (whole range)':<40} {self.rows:>6} "
+            + " ".join(f"{_fmt(self.pooled[c]['nrmse']):>11}" for c in chans)
+        )
+        lines.append("")
+        lines.append(
+            f"{self.iterations} Jacobians, {self.evaluations} evaluations: "
+            f"{'converged' if self.converged else 'not converged'} ({self.termination})"
+        )
+        return "\n".join(lines)
+
+
+def _fmt(x: float | None) -> str:
+    return "-" if x is None else f"{x:.4f}"
+
+
+def fit_operating_range(
+    data: FitData,
+    model: str = "hsri_nbs_1",
+    *,
+    channels: Sequence[str] = ("fx", "fy"),
+    fix: Mapping[str, float | None] | Iterable[str] | None = None,
+    free: Sequence[str] | None = None,
+    initial: TireParams | None = None,
+    laws: Mapping[str, float] | None = None,
+    radius: float | None = None,
+    max_rows: int = 20_000,
+    relative_gap: float = 0.05,
+) -> RangeFit:
+    """Fit ``model`` over the operating range of ``data``: one tyre (at the reference
+    condition) and one set of operating-range laws for every row, all loads, pressures
+    and cambers at once (module documentation).
+
+    - ``channels``: fitted outputs among ``fx``, ``fy``, ``mz``.
+    - ``free``: tyre and law parameter names to fit (default: chosen from the data, at
+      most 15: the tyre's stiffnesses and friction, the laws' load sensitivities, the
+      pressure laws with several pressures, camber thrust with a non-zero camber, ply
+      steer and conicity with ``fy``; ``As`` with a spread of speeds); ``fix``: names held
+      (a list) or ``name -> value`` (tyre or law parameters).
+    - ``initial``: start tyre (default: the FR70-14 in ``data.units``; refitted on the
+      reference group first); ``laws``: start values of law parameters replacing
+      :func:`default_laws` (``reference_load`` default: the middle load level;
+      ``nominal_pressure``: the middle pressure level); ``radius``: the tyre's unloaded
+      radius (length unit of ``data.units``; default from the contact length).
+    - ``max_rows``: rows the optimiser uses at most (an even subsample; 0: all).
+
+    Raises :class:`FitError` (unknown model or parameter, too little data, more than 15
+    free parameters) or the core's errors."""
+    if not isinstance(data, FitData):
+        raise TypeError(
+            "data must be a FitData (see load_csv, from_arrays, from_pandas), "
+            f"not {type(data).__name__}"
+        )
+    chans = list(dict.fromkeys(channels))
+    for c in chans:
+        if c not in CHANNELS:
+            raise FitError(f"unknown channel '{c}'; known channels: fx, fy, mz")
+    try:
+        name = _tiretrac.registry_name(model)
+    except KeyError as e:
+        raise FitError(f"{e.args[0]} (operating_range=True fits one model)") from None
+    start = data.units.tire() if initial is None else initial
+    groups, levels = _level_groups(data, relative_gap)
+    fz0 = _middle(levels["load"].centres)
+    p0 = _middle(levels["pressure"].centres) if "pressure" in levels else _NO_PRESSURE[data.units]
+    law = default_laws(fz0, p0, start.contact_length, radius)
+    fixed: list[str] = []
+    tire_fix: dict[str, float] = {}
+    if fix is not None:
+        items = fix.items() if isinstance(fix, Mapping) else ((k, None) for k in fix)
+        for k, v in items:
+            if k in LAW_PARAMETERS:
+                if v is not None:
+                    law[k] = float(v)
+            elif k in TireParams.FIELDS:
+                if v is not None:
+                    tire_fix[k] = float(v)
+            else:
+                raise FitError(
+                    f"unknown parameter '{k}'; known: {', '.join(TireParams.FIELDS)}, "
+                    f"{', '.join(LAW_PARAMETERS)}"
+                )
+            fixed.append(k)
+    if tire_fix:
+        start = start.replace(**tire_fix)
+    for k, v in (laws or {}).items():
+        if k not in LAW_PARAMETERS:
+            raise FitError(f"unknown law parameter '{k}'; known: {', '.join(LAW_PARAMETERS)}")
+        law[k] = float(v)
+    options = {
+        "initial": start,
+        "laws": law,
+        "channels": chans,
+        "free": None if free is None else list(free),
+        "fixed": fixed,
+        "camber": data.camber,
+        "pressure": data.pressure,
+        "groups": groups,
+        "max_rows": int(max_rows),
+    }
+    cols = data.arrays()
+    cols.pop("camber", None)
+    cols.pop("pressure", None)
+    # The Rust options index camber, pressure and groups by the row of these columns.
+    r = _tiretrac.fit_range_run(name, cols, options)
+    return RangeFit(
+        model=r["model"],
+        params=r["params"],
+        laws=dict(r["laws"]),
+        free=list(r["free"]),
+        values=dict(r["values"]),
+        stderr=dict(r["stderr"]),
+        bounds={k: tuple(v) for k, v in r["bounds"].items()},
+        correlation=r["correlation"],
+        held=list(r["held"]),
+        undetermined=list(r["undetermined"]),
+        pooled=dict(r["pooled"]),
+        groups=list(r["groups"]),
+        mean_group_nrmse=dict(r["mean_group_nrmse"]),
+        rows=int(r["rows"]),
+        rows_fitted=int(r["rows_fitted"]),
+        iterations=int(r["iterations"]),
+        evaluations=int(r["evaluations"]),
+        converged=bool(r["converged"]),
+        termination=str(r["termination"]),
+        units=data.units,
+        levels=levels,
+        data=data,
+    )

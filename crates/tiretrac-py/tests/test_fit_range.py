@@ -1,0 +1,211 @@
+"""One tyre over its operating range (``tt.fit(..., operating_range=True)``): the fit of
+the tyre and the core's operating-range laws on every row of a test programme, its
+report, prediction and file, on synthetic rig data (``synthetic_rig``: a Magic Formula
+tyre with load, pressure and camber sensitivities and noise)."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+import synthetic_rig
+from cli_run import run
+
+import tiretrac as tt
+from tiretrac import fitting
+
+CAMBERS = tuple(math.radians(g) for g in (0.0, 2.0, 4.0))
+PRESSURES = (180e3, 220e3, 260e3)
+
+
+@pytest.fixture(scope="module")
+def rig() -> fitting.FitData:
+    cols = synthetic_rig.steady_programme(pressures=PRESSURES, cambers=CAMBERS, seed=3)
+    keep = {k: cols[k] for k in ("sx", "alpha", "fz", "v", "fx", "fy", "camber", "pressure")}
+    return fitting.from_arrays(**keep)
+
+
+@pytest.fixture(scope="module")
+def fitted(rig: fitting.FitData) -> fitting.RangeFit:
+    return tt.fit(rig, "sakai", operating_range=True)
+
+
+def test_one_parameter_set_fits_every_load_pressure_and_camber(fitted, rig) -> None:
+    assert isinstance(fitted, fitting.RangeFit)
+    assert 0 < len(fitted.free) <= 15
+    assert set(fitted.free) <= set(tt.TireParams.FIELDS) | set(fitting.LAW_PARAMETERS)
+    # 4 loads x 3 pressures x 3 cambers
+    assert len(fitted.groups) == 36
+    assert fitted.rows == len(rig) and fitted.rows_fitted == len(rig)
+    # Measured on this programme: fx 0.026, fy 0.050 (mean of the per-group nRMSE), where
+    # Sakai fitted at the one load of 2500 N alone reaches fx 0.021, fy 0.060: the one
+    # parameter set is about as good over 36 groups as a fit per group. The model's form
+    # against the Magic Formula's curves, not the noise (0.5 %), sets the figure.
+    assert fitted.mean_group_nrmse["fx"] < 0.035
+    assert fitted.mean_group_nrmse["fy"] < 0.06
+    # The camber thrust is found (the rig's leans toward the lean: k_g > 0).
+    assert "camber_thrust_factor" in fitted.free
+    assert fitted.laws["camber_thrust_factor"] > 0.1
+    # The reference is the middle load and pressure level.
+    assert fitted.laws["nominal_pressure"] == pytest.approx(220e3, rel=0.01)
+    assert fitted.laws["reference_load"] == pytest.approx(2500.0, rel=0.02)
+    text = fitted.report()
+    assert "mean over the groups" in text and "camber_thrust_factor" in text
+    for g in fitted.groups:
+        assert g["rows"] > 0 and set(g["channels"]) == {"fx", "fy"}
+
+
+def test_predict_gives_every_row_in_the_report_frame_or_the_data_frame(fitted, rig) -> None:
+    pred = fitted.predict(rig)
+    assert set(pred) >= {"fx", "fy"} and all(len(v) == len(rig) for v in pred.values())
+    # In-sample prediction is what the metrics were computed from.
+    fy = rig.channel("fy")
+    assert np.sqrt(np.mean((pred["fy"] - fy) ** 2)) == pytest.approx(
+        fitted.pooled["fy"]["rmse"], rel=1e-9
+    )
+    sae = fitted.predict(rig, convention="sae-j670")
+    signs = tt.conventions.convention_signs("sae_j670")
+    assert np.array_equal(sae["fy"], signs["fy"] * pred["fy"])
+    assert np.array_equal(sae["fx"], signs["fx"] * pred["fx"])
+    with pytest.raises(TypeError):
+        fitted.predict({"sx": 1.0})  # type: ignore[arg-type]
+
+
+def test_a_held_out_camber_is_predicted_as_well_as_the_fitted_ones(rig) -> None:
+    middle = np.isclose(rig.camber, CAMBERS[1], atol=math.radians(0.3))
+    fit = tt.fit(rig.subset(~middle), "sakai", operating_range=True)
+    held = rig.subset(middle)
+    scores = []
+    for _, g in held.groups(("load", "pressure")):
+        p, m = fit.predict(g)["fy"], g.channel("fy")
+        scores.append(np.sqrt(np.mean((p - m) ** 2)) / np.ptp(m))
+    # Measured: 1.00x the in-sample figure for every model.
+    assert np.mean(scores) < 1.25 * fit.mean_group_nrmse["fy"]
+
+
+def test_the_model_itself_is_fitted_back_exactly() -> None:
+    """Data of HSRI-NBS-III through known laws: the fit recovers them."""
+    base = tt.TireParams.fr70_14_si()
+    truth = fitting.default_laws(3000.0, 2.0e5, base.contact_length)
+    truth.update(cornering_compliance_share=0.5, camber_thrust_factor=2.0, ply_steer=0.003)
+    rows = []
+    for fz in (1500.0, 3000.0, 4500.0):
+        for p in (1.7e5, 2.0e5, 2.3e5):
+            for g in (0.0, 0.03, 0.06):
+                a = np.deg2rad(np.linspace(-10, 10, 21))
+                s = np.linspace(-0.2, 0.3, 21)
+                sx = np.concatenate([np.zeros_like(a), s])
+                al = np.concatenate([a, np.zeros_like(s)])
+                rows.append((sx, al, np.full(sx.shape, fz), np.full(sx.shape, p), np.full(sx.shape, g)))
+    sx, al, fz, p, g = (np.concatenate([r[k] for r in rows]) for k in range(5))
+    cols = {"sx": sx, "alpha": al, "fz": fz, "v": np.full(sx.shape, 15.0), "camber": g, "pressure": p}
+    out = tt._tiretrac.fit_range_evaluate("hsri_nbs_3", base, truth, cols)
+    data = fitting.from_arrays(**cols, fx=out["fx"], fy=out["fy"])
+    fit = tt.fit(data, "hsri_nbs_3", operating_range=True, laws={"reference_load": 3000.0})
+    # To the optimiser's tolerances (relative cost and step changes of sqrt(eps)).
+    assert fit.mean_group_nrmse["fx"] < 1e-4 and fit.mean_group_nrmse["fy"] < 1e-4
+    assert fit.laws["camber_thrust_factor"] == pytest.approx(2.0, rel=1e-3)
+    assert fit.laws["ply_steer"] == pytest.approx(0.003, rel=1e-3)
+    assert fit.params.cornering_stiffness == pytest.approx(base.cornering_stiffness, rel=1e-3)
+
+
+def test_save_and_load_round_trip_exactly(fitted, rig, tmp_path: Path) -> None:
+    path = fitted.save(tmp_path / "tyre.json")
+    back = fitting.RangeFit.load(path)
+    assert back.params == fitted.params and back.laws == fitted.laws
+    assert back.free == fitted.free
+    for k in ("fx", "fy"):
+        assert np.array_equal(back.predict(rig)[k], fitted.predict(rig)[k])
+    json.loads(path.read_text())  # plain JSON
+    (tmp_path / "bad.json").write_text("{}")
+    with pytest.raises(tt.FitError):
+        fitting.RangeFit.load(tmp_path / "bad.json")
+
+
+def test_bad_requests_raise_clear_errors(rig) -> None:
+    with pytest.raises(tt.FitError, match="group_by"):
+        tt.fit(rig, "goodyear", operating_range=True, group_by="load")
+    with pytest.raises(tt.FitError, match="unknown parameter"):
+        tt.fit(rig, "goodyear", operating_range=True, fix=["nope"])
+    with pytest.raises(tt.FitError, match="unknown law parameter"):
+        tt.fit(rig, "goodyear", operating_range=True, laws={"nope": 1.0})
+    too_many = list(tt.TireParams.FIELDS) + list(fitting.LAW_PARAMETERS)[4:]
+    with pytest.raises(tt.FitError, match="at most 15"):
+        tt.fit(rig, "goodyear", operating_range=True, free=too_many)
+    with pytest.raises(tt.FitError, match="one model"):
+        tt.fit(rig, "all", operating_range=True)
+    with pytest.raises(TypeError):
+        tt.fit({"sx": [0.1]}, "goodyear", operating_range=True)  # type: ignore[arg-type]
+
+
+def test_the_acceptance_interface_in_a_plain_script(tmp_path: Path) -> None:
+    """The interface as a user script calls it, without a ``__main__`` guard: SAE J670
+    columns in degrees, km/h and kPa, read by ``load_csv``, fitted and predicted."""
+    cols = synthetic_rig.steady_programme(
+        loads=(1500.0, 3000.0, 4500.0), pressures=(200e3, 240e3), cambers=CAMBERS[:2], seed=5
+    )
+    signs = tt.conventions.convention_signs("sae_j670")
+    lines = ["SL,SA,FZ,V,FX,FY,MZ,IA,P"]
+    for i in range(len(cols["sx"])):
+        lines.append(",".join(f"{x:.17g}" for x in (
+            signs["longitudinal_slip"] * cols["sx"][i],
+            math.degrees(signs["slip_angle"] * cols["alpha"][i]),
+            signs["normal_force"] * cols["fz"][i],
+            cols["v"][i] * 3.6,
+            signs["fx"] * cols["fx"][i],
+            signs["fy"] * cols["fy"][i],
+            signs["mz"] * cols["mz"][i],
+            math.degrees(cols["camber"][i]),
+            cols["pressure"][i] / 1e3,
+        )))
+    csv = tmp_path / "rig.csv"
+    csv.write_text("\n".join(lines) + "\n")
+    script = tmp_path / "user.py"
+    script.write_text(textwrap.dedent(f"""
+        import tiretrac as tt
+        from tiretrac import fitting
+        data = fitting.load_csv({str(csv)!r},
+            "sx=SL,alpha=SA,fz=FZ,v=V,fx=FX,fy=FY,mz=MZ,camber=IA,pressure=P",
+            convention="sae-j670", angle_unit="deg", speed_unit="km/h", pressure_unit="kPa")
+        fit = tt.fit(data, "goodyear", operating_range=True, channels=("fx", "fy"))
+        pred = fit.predict(data)
+        assert set(pred) >= {{"fx", "fy"}} and len(pred["fy"]) == len(data)
+        assert len(fit.free) <= 15
+        print(len(fit.free), round(fit.mean_group_nrmse["fy"], 4), len(data.channel("fy")))
+    """))
+    done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    n_free, nrmse, rows = done.stdout.split()
+    assert int(n_free) <= 15 and float(nrmse) < 0.05 and int(rows) > 0
+
+
+def test_the_command_line_fits_the_operating_range(tmp_path: Path) -> None:
+    cols = synthetic_rig.steady_programme(
+        loads=(1500.0, 3000.0), pressures=(200e3, 240e3), cambers=CAMBERS[:2], seed=7
+    )
+    keys = ("sx", "alpha", "fz", "v", "fx", "fy", "camber", "pressure")
+    lines = [",".join(keys)] + [
+        ",".join(f"{cols[k][i]:.17g}" for k in keys) for i in range(len(cols["sx"]))
+    ]
+    csv = tmp_path / "rig.csv"
+    csv.write_text("\n".join(lines) + "\n")
+    saved = tmp_path / "tyre.json"
+    args = ("fit", "--model", "hsri_nbs_3", "--data", str(csv), "--operating-range")
+    done = run(*args, "--format", "json", "--save", str(saved), "--fix", "ply_steer=0.001")
+    obj = json.loads(done.stdout)
+    assert obj["model"] == "hsri_nbs_3" and len(obj["groups"]) == 8
+    assert obj["laws"]["ply_steer"] == 0.001 and "ply_steer" not in obj["free"]
+    assert set(obj["levels"]) == {"load", "pressure", "camber"}
+    assert fitting.RangeFit.load(saved).laws == obj["laws"]
+    text = run(*args).stdout
+    assert "mean over the groups" in text and "levels of the data" in text
+    bad = run(*args, "--group-by", "load", check=False)
+    assert bad.returncode != 0 and "does not apply to --operating-range" in bad.stderr
+    bad = run("fit", "--model", "hsri_nbs_3", "--data", str(csv), "--save", str(saved), check=False)
+    assert bad.returncode != 0 and "--save" in bad.stderr
