@@ -209,3 +209,34 @@ def test_the_command_line_fits_the_operating_range(tmp_path: Path) -> None:
     assert bad.returncode != 0 and "does not apply to --operating-range" in bad.stderr
     bad = run("fit", "--model", "hsri_nbs_3", "--data", str(csv), "--save", str(saved), check=False)
     assert bad.returncode != 0 and "--save" in bad.stderr
+
+
+def test_evaluate_broadcasts_camber_and_pressure_like_the_other_inputs(fitted, rig) -> None:
+    row = 123
+    one = fitted.evaluate(
+        sx=rig.sx[row], alpha=rig.alpha[row], fz=rig.fz[row], v=rig.v[row],
+        camber=rig.camber[row], pressure=rig.pressure[row],
+    )
+    assert one["fy"].shape == () and one["fy"] == fitted.predict(rig)["fy"][row]
+    grid = fitted.evaluate(
+        sx=0.0, alpha_deg=np.array([[1.0], [2.0]]), fz=3000.0, v=10.0,
+        camber_deg=[0.0, 2.0, 4.0], pressure=2.2e5,
+    )
+    assert grid["fy"].shape == (2, 3)
+    # Camber leans the force toward the lean: report +y for a positive camber.
+    assert np.all(np.diff(grid["fy"], axis=1) > 0)
+    nominal = fitted.evaluate(sx=0.05, alpha=0.02, fz=3000.0, v=10.0)
+    at_p0 = fitted.evaluate(
+        sx=0.05, alpha=0.02, fz=3000.0, v=10.0, pressure=fitted.laws["nominal_pressure"]
+    )
+    assert nominal["fx"] == at_p0["fx"] and nominal["fy"] == at_p0["fy"]
+    with pytest.raises(TypeError):
+        fitted.evaluate(sx=0.1 + 0.5j, alpha=0.0, fz=3000.0, v=10.0)
+    with pytest.raises(TypeError):
+        fitted.evaluate(sx=0.1, alpha=0.0, fz=3000.0, v=10.0, camber=True)
+    with pytest.raises(tt.FitError, match="not both"):
+        fitted.evaluate(sx=0.1, alpha=0.0, alpha_deg=1.0, fz=3000.0, v=10.0)
+    with pytest.raises(ValueError, match="sakai"):
+        fitted.evaluate(sx=0.1, alpha=0.0, fz=3000.0, v=10.0, camber=2.0)
+    with pytest.raises(ValueError, match="sakai"):
+        fitted.evaluate(sx=1.5, alpha=0.0, fz=3000.0, v=10.0)

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from .. import _tiretrac
 from .._tiretrac import FitError, TireParams
@@ -197,6 +198,40 @@ class RangeFit:
         flipped = from_report(name, {"fx": res["fx"], "fy": res["fy"], "mz": res.get("mz")})
         return {k: np.asarray(flipped[k]) for k in res}
 
+    def evaluate(
+        self,
+        *,
+        sx: npt.ArrayLike,
+        alpha: npt.ArrayLike | None = None,
+        alpha_deg: npt.ArrayLike | None = None,
+        fz: npt.ArrayLike,
+        v: npt.ArrayLike,
+        camber: npt.ArrayLike | None = None,
+        camber_deg: npt.ArrayLike | None = None,
+        pressure: npt.ArrayLike | None = None,
+    ) -> dict[str, np.ndarray]:
+        """The fitted tyre at any operating points, report frame and :attr:`units`:
+        ``sx`` [-], the slip angle ``alpha`` [rad] or ``alpha_deg``, ``fz``, ``v``, the
+        camber ``camber`` [rad] or ``camber_deg`` (default 0) and the inflation
+        ``pressure`` (default the nominal one), broadcast together like the inputs of
+        ``Model.evaluate``. Returns ``fx``, ``fy`` (and ``mz``) of the broadcast shape.
+        Raises ``TypeError`` for non-real inputs and the core's domain errors (naming the
+        model) for points outside it."""
+        alpha = _angle(alpha, alpha_deg, "alpha")
+        gamma = _angle(camber, camber_deg, "camber", default=0.0)
+        named = {"sx": sx, "alpha": alpha, "fz": fz, "v": v, "camber": gamma}
+        if pressure is not None:
+            named["pressure"] = pressure
+        arrays = {k: _real(k, x) for k, x in named.items()}
+        shaped = np.broadcast_arrays(*arrays.values())
+        shape = shaped[0].shape
+        cols = {
+            k: np.ascontiguousarray(a, dtype=np.float64).ravel()
+            for k, a in zip(arrays, shaped, strict=True)
+        }
+        out = _tiretrac.fit_range_evaluate(self.model, self.params, self.laws, cols)
+        return {k: np.asarray(x).reshape(shape) for k, x in out.items()}
+
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict: model, units, tyre (``params``), laws, the fitted
         parameters with standard errors and bounds, held and undetermined parameters,
@@ -308,6 +343,29 @@ class RangeFit:
             f"{'converged' if self.converged else 'not converged'} ({self.termination})"
         )
         return "\n".join(lines)
+
+
+def _angle(
+    rad: Any, deg: Any, name: str, default: float | None = None
+) -> Any:
+    """The angle given in rad or in degrees (not both)."""
+    if rad is not None and deg is not None:
+        raise FitError(f"give {name} or {name}_deg, not both")
+    if deg is not None:
+        return np.deg2rad(_real(f"{name}_deg", deg))
+    if rad is None:
+        if default is None:
+            raise FitError(f"give {name} (rad) or {name}_deg")
+        return default
+    return rad
+
+
+def _real(name: str, x: Any) -> np.ndarray:
+    """``x`` as a real array: ``TypeError`` for complex, bool, string or object input."""
+    a = np.asarray(x)
+    if a.dtype.kind not in "fiu":
+        raise TypeError(f"{name} must be real numbers, not {a.dtype}")
+    return a
 
 
 def _fmt(x: float | None) -> str:
