@@ -148,7 +148,7 @@ pub struct RangeFitOptions {
     /// metrics per group and the reference start; `None`: one group.
     pub groups: Option<Vec<usize>>,
     /// Rows used by the optimiser at most (an even subsample of the rows; default
-    /// 20 000; 0: all). The metrics use every row.
+    /// 200 000; 0: all). The metrics use every row.
     pub max_rows: usize,
     /// Levenberg-Marquardt evaluations allowed per free parameter (default 100).
     pub patience: usize,
@@ -171,7 +171,7 @@ impl RangeFitOptions {
             camber: None,
             pressure: None,
             groups: None,
-            max_rows: 20_000,
+            max_rows: 200_000,
             patience: 100,
             start_from_reference: true,
         }

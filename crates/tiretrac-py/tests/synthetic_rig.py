@@ -112,20 +112,23 @@ def steady_programme(
     alphas_deg=(0.0, 3.0, 6.0),
     noise=0.005,
     seed=0,
+    alpha_points=49,
+    slip_points=41,
 ):
     """Steady sweeps of a flat-track programme at every load, pressure and camber: a
-    cornering sweep (``alpha`` -12..12 deg, 49 points) and drive/brake sweeps (``sx``
-    -0.25..0.25, 41 points) at each slip angle of ``alphas_deg``, with Gaussian noise of
-    ``noise`` times each channel's range. Returns the columns of :func:`programme`."""
+    cornering sweep (``alpha`` -12..12 deg, ``alpha_points``) and drive/brake sweeps
+    (``sx`` -0.25..0.25, ``slip_points``) at each slip angle of ``alphas_deg``, with
+    Gaussian noise of ``noise`` times each channel's range. Returns the columns of
+    :func:`programme`."""
     rng = np.random.default_rng(seed)
     cols = {k: [] for k in ("sx", "alpha", "fz", "pressure", "camber")}
     for p in pressures:
         for g in cambers:
             for f in loads:
-                a = np.deg2rad(np.linspace(-12.0, 12.0, 49))
+                a = np.deg2rad(np.linspace(-12.0, 12.0, alpha_points))
                 sweeps = [(np.zeros_like(a), a)]
                 for ad in alphas_deg:
-                    s = np.linspace(-0.25, 0.25, 41)
+                    s = np.linspace(-0.25, 0.25, slip_points)
                     sweeps.append((s, np.full(s.shape, np.deg2rad(ad))))
                 for s, al in sweeps:
                     cols["sx"].append(s)

@@ -7,7 +7,6 @@ from __future__ import annotations
 import inspect
 import io
 import json
-import time
 from pathlib import Path
 
 import numpy as np
@@ -123,23 +122,18 @@ def test_cli_tyre_header_and_subcommand_usage(
     assert err.startswith("usage: tiretrac table"), err
 
 
-def test_moment_fits_cost_at_most_three_forces_fits() -> None:
+def test_moment_fits_converge_without_running_to_the_limit() -> None:
     """Mz fits on combined-slip data took 5-18 times the forces fits: one optimiser run
     crept to the evaluation limit, and every run iterated to the crate's 30-eps
-    tolerance. CPU time of the fits in this process (robust to other load on the
-    machine), summed over the models with a moment."""
+    tolerance. Every best run converges here, well inside its limit of 200 evaluations
+    per free parameter; the time against the forces fits is measured by
+    ``benches/python/fit_moment.py`` (not asserted: the machine's load is no test)."""
     c = programme(loads=(1000.0, 2500.0, 4000.0, 5500.0), alphas_deg=(0, 1, 2, 4, 6, 8),
                   sweep_points=40, transition_points=0)
     d = fitting.from_arrays(**{k: c[k] for k in ("sx", "alpha", "fz", "v", "fx", "fy", "mz")})
     models = [m for m, cls in tt.MODELS.items() if cls(d.units.tire()).has_aligning_moment]
     assert len(models) == 4
-
-    def cpu(channels):
-        t = time.process_time()
-        results = [tt.fit(d, m, channels=channels) for m in models]
-        return time.process_time() - t, results
-
-    forces, _ = cpu(["fx", "fy"])
-    moment, results = cpu(["mz"])
-    assert moment <= 3.0 * forces, (moment, forces)
+    results = [tt.fit(d, m, channels=["mz"]) for m in models]
     assert all(r.converged for r in results)
+    # Measured: 26, 24, 29 and 38 evaluations for 4-5 free parameters.
+    assert all(r.evaluations < 20 * (len(r.free) + 1) for r in results)

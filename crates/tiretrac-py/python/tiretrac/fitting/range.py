@@ -382,7 +382,7 @@ def fit_operating_range(
     initial: TireParams | None = None,
     laws: Mapping[str, float] | None = None,
     radius: float | None = None,
-    max_rows: int = 20_000,
+    max_rows: int = 200_000,
     relative_gap: float = 0.05,
 ) -> RangeFit:
     """Fit ``model`` over the operating range of ``data``: one tyre (at the reference
