@@ -412,11 +412,24 @@ fn wheel_force_gradients<M: TractionModel>(
         let mut clamped = Clamped::default();
         let op = model_point(slip, s, f.op.fz, f.op.v, offsets, &mut clamped);
         let cx = !sx_free || clamped.sx;
-        let dalpha = if clamped.alpha {
+        let mut dalpha = if clamped.alpha {
             0.0
         } else {
             1.0 / (1.0 + slip.sy * slip.sy)
         };
+        // With the camber's equivalent slip, tan(alpha) = tan(a0) - (1 - s sx) sin(s g) c
+        // with a0 = atan(s sy) + ply steer: d alpha/d sy gains (1 + tan^2 a0)/(1 + tan^2
+        // alpha), and alpha depends on sx by sin(s g) c / (1 + tan^2 alpha) (frame
+        // factors s s = 1 as for the slips).
+        let mut dalpha_dsx = 0.0;
+        if offsets.camber != 0.0 && offsets.camber_slip != 0.0 && !clamped.alpha {
+            let t0 = libm::tan(libm::atan(s * slip.sy) + offsets.ply_steer);
+            let te = libm::tan(op.alpha);
+            dalpha *= (1.0 + t0 * t0) / (1.0 + te * te);
+            if !cx {
+                dalpha_dsx = libm::sin(s * offsets.camber) * offsets.camber_slip / (1.0 + te * te);
+            }
+        }
         let dsx = if cx { 0.0 } else { 1.0 };
         let g = |d: Option<[f64; 4]>, moment: bool| {
             let d = d.unwrap_or_default();
@@ -424,7 +437,7 @@ fn wheel_force_gradients<M: TractionModel>(
             // and alpha = atan(s sy) add a factor s each.
             let k = if moment { s } else { 1.0 };
             ForceGradient {
-                sx: k * d[0] * dsx,
+                sx: k * (d[0] * dsx + d[1] * dalpha_dsx),
                 sy: k * d[1] * dalpha,
                 fz: k * s * d[2],
                 v: k * s * d[3],
@@ -493,7 +506,7 @@ fn step_with_jacobian<M: Kernel + TractionModel>(
     let sigma = wheel.lengths();
     let a = wheel.advance(model.tire(), sigma, dt, motion);
     let v = motion.speed();
-    let offsets = wheel.offsets(motion);
+    let offsets = wheel.offsets(motion, model.tire());
     let f = evaluate_wheel_with(model, a.slip, fz, v, motion.vx, v_low, &offsets)?;
     let g = wheel_force_gradients(model, a.slip, &f, &offsets, motion.vx, v_low, true, |op| {
         let j = input_jacobian(model, op)?;
@@ -540,7 +553,7 @@ fn spin_step<M: Kernel + TractionModel>(
             loop {
                 let motion = WheelMotion::new(vx, vy, omega, radius);
                 let a = wheel.advance(model.tire(), sigma, dt, &motion);
-                let offsets = wheel.offsets(&motion);
+                let offsets = wheel.offsets(&motion, model.tire());
                 let f =
                     evaluate_wheel_with(model, a.slip, fz, motion.speed(), vx, v_low, &offsets)?;
                 iterations += 1;
@@ -661,6 +674,64 @@ mod tests {
             out.push((v, s.omega, s.step.traction.fx));
         }
         out
+    }
+
+    /// With the camber's equivalent slip angle (the laws' `camber_slip`), the slip slopes
+    /// of the wheel's forces equal central differences of the wheel evaluation, forward,
+    /// reversed and in the blend through `vx = 0`.
+    #[cfg(feature = "derivatives")]
+    #[test]
+    fn camber_slopes_are_central_differences() {
+        let offsets = Offsets {
+            camber: 0.04,
+            ply_steer: 0.003,
+            conicity: 0.0,
+            camber_slip: 0.02,
+        };
+        for name in MODEL_NAMES {
+            let model = AnyModel::from_name(name, TireParams::fr70_14_si()).unwrap();
+            for (sx, sy, vx) in [
+                (0.03, 0.02, 20.0f64),
+                (-0.05, -0.04, 15.0),
+                (0.02, 0.03, -10.0),
+                (0.01, 0.01, 0.2),
+            ] {
+                let slip = BodySlip { sx, sy };
+                let eval = |slip: BodySlip| {
+                    let t = evaluate_wheel_with(&model, slip, FZ, vx.abs(), vx, 0.5, &offsets)
+                        .unwrap()
+                        .traction;
+                    [t.fx, t.fy, t.mz.unwrap_or(0.0)]
+                };
+                let f = evaluate_wheel_with(&model, slip, FZ, vx.abs(), vx, 0.5, &offsets).unwrap();
+                let g = wheel_force_gradients(&model, slip, &f, &offsets, vx, 0.5, false, |op| {
+                    let j = input_jacobian(&model, op)?;
+                    let a = |x: crate::derivatives::InputGradient| [x.sx, x.alpha, x.fz, x.v];
+                    Ok([Some(a(j.fx)), Some(a(j.fy)), j.mz.map(a)])
+                })
+                .unwrap();
+                let h = 1e-7;
+                for (k, shift) in [(0, (h, 0.0)), (1, (0.0, h))] {
+                    let plus = eval(BodySlip {
+                        sx: sx + shift.0,
+                        sy: sy + shift.1,
+                    });
+                    let minus = eval(BodySlip {
+                        sx: sx - shift.0,
+                        sy: sy - shift.1,
+                    });
+                    for out in 0..3 {
+                        let Some(grad) = g[out] else { continue };
+                        let exact = if k == 0 { grad.sx } else { grad.sy };
+                        let fd = (plus[out] - minus[out]) / (2.0 * h);
+                        assert!(
+                            (fd - exact).abs() <= 1e-5 * (1.0 + exact.abs()),
+                            "{name} {sx} {sy} {vx} slip {k} output {out}: {exact} vs {fd}"
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[cfg(feature = "derivatives")]

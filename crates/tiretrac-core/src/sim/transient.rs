@@ -373,7 +373,7 @@ impl<M: TractionModel + Sized> Wheel<M> {
         let v_low = self.low_speed.speed;
         let (advanced, f) = self.with_model(fz, |model, sigma| {
             let a = self.advance(model.tire(), sigma, dt, motion);
-            let offsets = self.offsets(motion);
+            let offsets = self.offsets(motion, model.tire());
             let f = evaluate_wheel_with(
                 model,
                 a.slip,
@@ -388,15 +388,17 @@ impl<M: TractionModel + Sized> Wheel<M> {
         Ok(self.commit(fz, &advanced, &f))
     }
 
-    /// The wheel's camber in `motion` and the tyre's offsets (ply steer and conicity of
-    /// the operating range), as [`evaluate_wheel_with`] takes them.
+    /// The wheel's camber in `motion` and the tyre's offsets (ply steer, conicity and
+    /// the camber's equivalent slip of the operating range, for `tire`, the tyre at the
+    /// wheel's load), as [`evaluate_wheel_with`] takes them.
     #[inline(always)]
-    pub(crate) fn offsets(&self, motion: &WheelMotion) -> Offsets {
+    pub(crate) fn offsets(&self, motion: &WheelMotion, tire: &TireParams) -> Offsets {
         let (ply_steer, conicity) = self.load.offsets();
         Offsets {
             camber: motion.camber,
             ply_steer,
             conicity,
+            camber_slip: self.load.camber_slip(tire),
         }
     }
 
@@ -874,12 +876,43 @@ mod range_tests {
         assert!((rev - 0.01 * fz).abs() < 1e-9 * fz, "{rev}");
     }
 
+    /// With the laws camber reaches the model as its equivalent slip angle: a free-rolling
+    /// wheel leaning right is pushed right (report `+y`) by the force `RangeLaws::point`
+    /// gives; without laws the model refuses the camber.
     #[test]
-    fn camber_reaches_the_model_which_refuses_it() {
-        let mut w = laws_wheel("goodyear", RangeLaws::fr70_14_si());
-        let m = WheelMotion::new(15.0, 0.0, 50.0, 0.3);
-        assert!(w.step(1e-3, &m.with_camber(0.0), 3000.0).is_ok());
-        let err = w.step(1e-3, &m.with_camber(0.02), 3000.0).unwrap_err();
+    fn camber_reaches_the_model_through_the_laws() {
+        let laws = RangeLaws::fr70_14_si();
+        let mut w = laws_wheel("goodyear", laws);
+        let fz = 3000.0;
+        let m = WheelMotion::new(15.0, 0.0, 50.0, 0.3).with_camber(0.02);
+        let mut last = None;
+        for _ in 0..2000 {
+            last = Some(w.step(1e-3, &m, fz).unwrap());
+        }
+        let step = last.unwrap();
+        let base = TireParams::fr70_14_si();
+        let op = OperatingPoint::new(step.op.sx, 0.0, fz, m.speed()).with_camber(0.02);
+        let p = laws.point(&base, &op, "goodyear").unwrap();
+        let want = p.finish(
+            AnyModel::from_name("goodyear", p.tire)
+                .unwrap()
+                .evaluate(&p.op)
+                .unwrap(),
+        );
+        assert!(want.fy > 0.0);
+        assert!(
+            (step.traction.fy - want.fy).abs() < 1e-6 * want.fy,
+            "{} {}",
+            step.traction.fy,
+            want.fy
+        );
+        let model = AnyModel::from_name("goodyear", base).unwrap();
+        let mut off = Wheel::new(
+            model,
+            Relaxation::FromTire,
+            LowSpeed::new(0.5, 0.05).unwrap(),
+        );
+        let err = off.step(1e-3, &m, fz).unwrap_err();
         assert!(
             matches!(
                 err,

@@ -23,6 +23,7 @@ use crate::sim::saturation::{Clamped, MAX_SLIP_ANGLE};
 use crate::types::error::{DomainError, Error};
 use crate::types::operating::OperatingPoint;
 use crate::types::operating::MAX_MAGNITUDE;
+use crate::types::range::camber_equivalent_slip_angle;
 use crate::types::traction::Traction;
 
 /// Name used in the errors of the kinematics (which know no model).
@@ -290,6 +291,11 @@ pub struct Offsets {
     pub ply_steer: f64,
     /// `c` [-]: conicity, `Fy += c Fz xi_a/L` in the wheel frame (it does not reverse).
     pub conicity: f64,
+    /// `k_g L / (6 R)` [-]: the camber's equivalent lateral slip per unit `sin(gamma)`
+    /// ([`OperatingRange::camber_slip`](crate::types::range::OperatingRange::camber_slip));
+    /// with it the model is evaluated at the equivalent slip angle and zero camber
+    /// ([`camber_equivalent_slip_angle`]); 0 (no laws): the model receives the camber.
+    pub camber_slip: f64,
 }
 
 /// Model-frame point for body slips `slip` evaluated in direction `s` (= +-1), clamped to
@@ -312,11 +318,16 @@ pub(crate) fn model_point(
     if offsets.ply_steer != 0.0 {
         alpha += offsets.ply_steer;
     }
+    let mut camber = s * offsets.camber;
+    if camber != 0.0 && offsets.camber_slip != 0.0 {
+        alpha = camber_equivalent_slip_angle(alpha, sx, camber, offsets.camber_slip);
+        camber = 0.0;
+    }
     if alpha.abs() > MAX_SLIP_ANGLE {
         alpha = MAX_SLIP_ANGLE.copysign(alpha);
         clamped.alpha = true;
     }
-    OperatingPoint::new(sx, alpha, fz, v).with_camber(s * offsets.camber)
+    OperatingPoint::new(sx, alpha, fz, v).with_camber(camber)
 }
 
 /// `model` at `op` in the model frame of direction `s`, with the conicity force.

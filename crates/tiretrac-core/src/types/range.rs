@@ -361,27 +361,29 @@ impl RangedPoint {
 }
 
 /// The slip angle \[rad\] with which a model at zero camber gives the camber thrust of
-/// the brush at camber `gamma` \[rad\] (`docs/derivations/11-camber.md`, 11.6):
+/// the brush at camber `gamma` \[rad\] (`docs/derivations/11-camber.md`, 11.5):
 ///
-/// `tan(alpha_eq) = tan(alpha) - (1 - sx) k_g L sin(gamma) / (6 R)`,
+/// `tan(alpha_eq) = tan(alpha) - (1 - sx) sin(gamma) c`,  `c = k_g L / (6 R)`,
 ///
 /// the lateral rolling slip `sy' = sy / (1 - sx)` lowered by a third of the camber
-/// parabola's slope at the entry, `g L / 3` with `g = k_g sin(gamma) / (2 R)`. In complete
-/// adhesion the equivalent slip gives the brush's camber thrust exactly (the adhesion
-/// field's `Fy` depends on the displacement's mean only); the parabola's moment, which
-/// is zero at `sx = 0`, and its effect on where the adhesion region ends are not carried.
-/// `contact_length` and `radius` in one length unit.
+/// parabola's slope at the entry, `g L / 3` with `g = k_g sin(gamma) / (2 R)`;
+/// `camber_slip` is `c` ([`RangeLaws::camber_slip`]). In complete adhesion the equivalent
+/// slip gives the brush's camber thrust exactly (the adhesion field's `Fy` depends on the
+/// displacement's mean only); the parabola's moment, which is zero at `sx = 0`, and its
+/// effect on where the adhesion region ends are not carried.
 #[must_use]
-pub fn camber_equivalent_slip_angle(
-    alpha: f64,
-    sx: f64,
-    gamma: f64,
-    contact_length: f64,
-    radius: f64,
-    factor: f64,
-) -> f64 {
-    let shift = (1.0 - sx) * factor * contact_length * libm::sin(gamma) / (6.0 * radius);
-    libm::atan(libm::tan(alpha) - shift)
+pub fn camber_equivalent_slip_angle(alpha: f64, sx: f64, gamma: f64, camber_slip: f64) -> f64 {
+    libm::atan(libm::tan(alpha) - (1.0 - sx) * libm::sin(gamma) * camber_slip)
+}
+
+impl RangeLaws<f64> {
+    /// `c = k_g L / (6 R)` [-]: the equivalent lateral slip per unit `sin(gamma)` of a
+    /// tyre whose contact length is `contact_length` (in the unit of the radius)
+    /// ([`camber_equivalent_slip_angle`]).
+    #[must_use]
+    pub fn camber_slip(&self, contact_length: f64) -> f64 {
+        self.camber_thrust_factor * contact_length / (6.0 * self.radius)
+    }
 }
 
 impl RangeLaws<f64> {
@@ -408,14 +410,8 @@ impl RangeLaws<f64> {
         let tire = OperatingRange::Laws(*self).tire_at_pressure(base, op.fz, op.pressure)?;
         let mut alpha = op.alpha + self.ply_steer;
         if gamma != 0.0 {
-            alpha = camber_equivalent_slip_angle(
-                alpha,
-                op.sx,
-                gamma,
-                tire.contact_length(),
-                self.radius,
-                self.camber_thrust_factor,
-            );
+            let c = self.camber_slip(tire.contact_length());
+            alpha = camber_equivalent_slip_angle(alpha, op.sx, gamma, c);
         }
         Ok(RangedPoint {
             tire,
@@ -795,6 +791,17 @@ impl OperatingRange {
         match self {
             OperatingRange::Laws(l) => (l.ply_steer, l.conicity),
             _ => (0.0, 0.0),
+        }
+    }
+
+    /// The camber's equivalent lateral slip per unit `sin(gamma)` for `tire` (the tyre at
+    /// the point, [`RangeLaws::camber_slip`]); 0 for the forms without laws, whose
+    /// models then receive the camber itself (and refuse a non-zero one).
+    #[must_use]
+    pub fn camber_slip(&self, tire: &TireParams) -> f64 {
+        match self {
+            OperatingRange::Laws(l) => l.camber_slip(tire.contact_length()),
+            _ => 0.0,
         }
     }
 

@@ -221,7 +221,8 @@ mod tests {
         for (sx, sy) in [(0.0, 0.0), (0.02, 0.01), (-0.05, -0.02), (0.1, 0.0)] {
             for (gamma, k) in [(0.05, 1.0), (-0.03, 1.0), (0.04, 0.4), (0.02, 2.5)] {
                 let cambered = region(&tire, sx, sy, camber_curvature(gamma, r, 1.0 - k), 1.0);
-                let alpha = camber_equivalent_slip_angle(libm::atan(sy), sx, gamma, l, r, k);
+                let alpha =
+                    camber_equivalent_slip_angle(libm::atan(sy), sx, gamma, k * l / (6.0 * r));
                 let equivalent = region(&tire, sx, libm::tan(alpha), 0.0, 1.0);
                 let (c, e) = (cambered.integral(), equivalent.integral());
                 let scale = 1.0 + c.fy.abs();
