@@ -260,11 +260,11 @@ pub fn default_bound(param: Param, value: f64, max_sliding_speed: f64) -> Bound 
     }
 }
 
-fn logistic(u: f64) -> f64 {
+pub(crate) fn logistic(u: f64) -> f64 {
     1.0 / (1.0 + (-u).exp())
 }
 
-fn logit(t: f64) -> f64 {
+pub(crate) fn logit(t: f64) -> f64 {
     let t = t.clamp(1e-9, 1.0 - 1e-9);
     (t / (1.0 - t)).ln()
 }

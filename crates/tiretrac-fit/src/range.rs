@@ -37,7 +37,7 @@ use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 
 use crate::data::{Channel, Dataset};
 use crate::error::FitError;
-use crate::fit::{default_bound, fit, resolve, ChannelFit, FitOptions};
+use crate::fit::{default_bound, fit, logistic, logit, resolve, ChannelFit, FitOptions};
 use crate::param::{parse_param, Bound};
 
 /// Most free parameters of an operating-range fit.
@@ -378,15 +378,6 @@ impl Problem<'_> {
         }
         Ok(j)
     }
-}
-
-fn logistic(u: f64) -> f64 {
-    1.0 / (1.0 + (-u).exp())
-}
-
-fn logit(t: f64) -> f64 {
-    let t = t.clamp(1e-9, 1.0 - 1e-9);
-    (t / (1.0 - t)).ln()
 }
 
 struct Lm<'p, 'a> {

@@ -547,6 +547,19 @@ fn result_dict<'py>(
     Ok(d)
 }
 
+/// The data set of report-frame columns; a row the import would have excluded is an
+/// error (the Python import reports and excludes such rows before).
+fn dataset(data: &Bound<'_, PyDict>) -> PyResult<Dataset> {
+    let (ds, excluded) = Dataset::new(columns(data)?).map_err(to_py)?;
+    if let Some(e) = excluded.first() {
+        return Err(PyFitError::new_err(format!(
+            "row {}: {} (import the data with fit_import, which reports and excludes such rows)",
+            e.row, e.reason
+        )));
+    }
+    Ok(ds)
+}
+
 /// Fit ``model`` to report-frame ``data`` (dict of arrays as returned by
 /// :func:`fit_import`) with ``options`` (dict: ``initial`` TireParams, ``channels``,
 /// ``fixed``, ``free``, ``bounds`` as ``[(name, (lo, hi))]``, ``scales`` as
@@ -562,13 +575,7 @@ pub fn fit_run<'py>(
     data: &Bound<'py, PyDict>,
     options: &Bound<'py, PyDict>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (ds, excluded) = Dataset::new(columns(data)?).map_err(to_py)?;
-    if let Some(e) = excluded.first() {
-        return Err(PyFitError::new_err(format!(
-            "row {}: {} (import the data with fit_import, which reports and excludes such rows)",
-            e.row, e.reason
-        )));
-    }
+    let ds = dataset(data)?;
     let (opts, kfold) = options_from(model, options)?;
     let (result, held) = py.detach(move || {
         let result = fit(&ds, &opts);
@@ -747,10 +754,7 @@ pub fn fit_range_run<'py>(
     data: &Bound<'py, PyDict>,
     options: &Bound<'py, PyDict>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (ds, excluded) = Dataset::new(columns(data)?).map_err(to_py)?;
-    if let Some(e) = excluded.first() {
-        return Err(PyFitError::new_err(format!("row {}: {}", e.row, e.reason)));
-    }
+    let ds = dataset(data)?;
     let opts = range_options(model, options)?;
     let result = py.detach(move || fit_range(&ds, &opts)).map_err(to_py)?;
     range_result_dict(py, &result)

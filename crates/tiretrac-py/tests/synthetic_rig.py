@@ -97,12 +97,7 @@ def programme(
             cols["fz"].append(f + w * (e - f))
             cols["pressure"].append(p + w * (q - p))
             cols["camber"].append(g + w * (h - g))
-    out = {k: np.concatenate(v) for k, v in cols.items()}
-    out["v"] = np.full(out["sx"].shape, 10.0)
-    fx, fy, mz = forces(out["sx"], out["alpha"], out["fz"], out["pressure"], out["camber"])
-    for k, x in (("fx", fx), ("fy", fy), ("mz", mz)):
-        out[k] = x + noise * np.ptp(x) * rng.standard_normal(x.shape)
-    return out
+    return _measured(cols, noise, rng)
 
 
 def steady_programme(
@@ -136,6 +131,12 @@ def steady_programme(
                     cols["fz"].append(f * (1.0 + 0.005 * rng.standard_normal(s.shape)))
                     cols["pressure"].append(p * (1.0 + 0.003 * rng.standard_normal(s.shape)))
                     cols["camber"].append(g + np.deg2rad(0.02) * rng.standard_normal(s.shape))
+    return _measured(cols, noise, rng)
+
+
+def _measured(cols, noise, rng):
+    """The columns joined, at 10 m/s, with the forces of :func:`forces` and Gaussian noise
+    of ``noise`` times each channel's range."""
     out = {k: np.concatenate(v) for k, v in cols.items()}
     out["v"] = np.full(out["sx"].shape, 10.0)
     fx, fy, mz = forces(out["sx"], out["alpha"], out["fz"], out["pressure"], out["camber"])

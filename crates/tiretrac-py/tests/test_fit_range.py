@@ -102,9 +102,11 @@ def test_the_model_itself_is_fitted_back_exactly() -> None:
                 s = np.linspace(-0.2, 0.3, 21)
                 sx = np.concatenate([np.zeros_like(a), s])
                 al = np.concatenate([a, np.zeros_like(s)])
-                rows.append((sx, al, np.full(sx.shape, fz), np.full(sx.shape, p), np.full(sx.shape, g)))
+                full = [np.full(sx.shape, x) for x in (fz, p, g)]
+                rows.append((sx, al, *full))
     sx, al, fz, p, g = (np.concatenate([r[k] for r in rows]) for k in range(5))
-    cols = {"sx": sx, "alpha": al, "fz": fz, "v": np.full(sx.shape, 15.0), "camber": g, "pressure": p}
+    cols = {"sx": sx, "alpha": al, "fz": fz, "v": np.full(sx.shape, 15.0)}
+    cols.update(camber=g, pressure=p)
     out = tt._tiretrac.fit_range_evaluate("hsri_nbs_3", base, truth, cols)
     data = fitting.from_arrays(**cols, fx=out["fx"], fy=out["fy"])
     fit = tt.fit(data, "hsri_nbs_3", operating_range=True, laws={"reference_load": 3000.0})
@@ -179,7 +181,9 @@ def test_the_acceptance_interface_in_a_plain_script(tmp_path: Path) -> None:
         assert len(fit.free) <= 15
         print(len(fit.free), round(fit.mean_group_nrmse["fy"], 4), len(data.channel("fy")))
     """))
-    done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [sys.executable, str(script)], capture_output=True, text=True, timeout=300
+    )
     assert done.returncode == 0, done.stderr
     n_free, nrmse, rows = done.stdout.split()
     assert int(n_free) <= 15 and float(nrmse) < 0.05 and int(rows) > 0

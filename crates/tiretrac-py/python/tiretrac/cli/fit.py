@@ -358,29 +358,7 @@ def run_fit(args: argparse.Namespace, out: IO[str]) -> int:
         progress=_progress_bar(enabled),
     )
     procedures = _procedures(data, args.over_the_road)
-    levels = [
-        data.levels(k) for k in LEVEL_KEYS if k == "load" or getattr(data, k) is not None
-    ]
-    if args.format == "json":
-        obj = result.to_dict()
-        obj["procedures"] = procedures
-        obj["levels"] = {
-            lv.name: {"centres": list(lv.labels), "counts": list(lv.counts)} for lv in levels
-        }
-        obj["data"] = {
-            "file": str(args.data),
-            "rows": len(data) + len(data.excluded),
-            "used": len(data),
-            "excluded": len(data.excluded),
-            "units": units.value,
-        }
-        json.dump(_clean(obj), out, indent=2, allow_nan=False)
-        out.write("\n")
-    else:
-        out.write(result.report() + "\n")
-        out.write("\nlevels of the data (density clustering; centre and rows):\n")
-        for lv in levels:
-            out.write(f"  {lv.describe()}\n")
+    if _write(result, args, data, units, out, {"procedures": procedures}):
         out.write(
             "\nthe report's procedures (slopes at the origin"
             + (
@@ -447,11 +425,27 @@ def _run_operating_range(
     )
     if args.save is not None:
         result.save(args.save)
+    _write(result, args, data, units, out, {})
+    return 0
+
+
+def _write(
+    result: Any,
+    args: argparse.Namespace,
+    data: FitData,
+    units: UnitSystem,
+    out: IO[str],
+    extra: dict[str, Any],
+) -> bool:
+    """Write ``result`` as one JSON object (``to_dict()`` with ``extra``, the levels of
+    the data and what was read) or as its text report with the levels; returns whether
+    the text form was written (the caller may add to it)."""
     levels = [
         data.levels(k) for k in LEVEL_KEYS if k == "load" or getattr(data, k) is not None
     ]
     if args.format == "json":
         obj = result.to_dict()
+        obj.update(extra)
         obj["levels"] = {
             lv.name: {"centres": list(lv.labels), "counts": list(lv.counts)} for lv in levels
         }
@@ -464,9 +458,9 @@ def _run_operating_range(
         }
         json.dump(_clean(obj), out, indent=2, allow_nan=False)
         out.write("\n")
-    else:
-        out.write(result.report() + "\n")
-        out.write("\nlevels of the data (density clustering; centre and rows):\n")
-        for lv in levels:
-            out.write(f"  {lv.describe()}\n")
-    return 0
+        return False
+    out.write(result.report() + "\n")
+    out.write("\nlevels of the data (density clustering; centre and rows):\n")
+    for lv in levels:
+        out.write(f"  {lv.describe()}\n")
+    return True

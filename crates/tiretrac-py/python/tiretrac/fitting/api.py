@@ -12,7 +12,7 @@ import numpy.typing as npt
 
 from .. import _tiretrac
 from .._tiretrac import MODEL_NAMES, FitError, TireParams
-from .data import CHANNELS, FitData
+from .data import FitData, checked
 from .parallel import Progress, run_jobs
 from .range import RangeFit, fit_operating_range
 from .results import Comparison, FitResult, GroupedFit
@@ -132,15 +132,7 @@ def _prepare(
     group_by: str | tuple[str, ...] | npt.ArrayLike | None = None,
     relative_gap: float = 0.05,
 ) -> tuple[list[tuple[Any, ...]], Callable[[list[Any]], Any]]:
-    if not isinstance(data, FitData):
-        raise TypeError(
-            "data must be a FitData (see load_csv, from_arrays, from_pandas), "
-            f"not {type(data).__name__}"
-        )
-    chans = list(dict.fromkeys(channels))
-    for c in chans:
-        if c not in CHANNELS:
-            raise FitError(f"unknown channel '{c}'; known channels: fx, fy, mz")
+    chans = checked(data, channels)
     start = data.units.tire() if initial is None else initial
     start, fixed = _fix_spec(fix, start)
     opts = _options(

@@ -594,3 +594,18 @@ def from_pandas(
         source="DataFrame",
         **conversion,
     )
+
+
+def checked(data: Any, channels: Any) -> list[str]:
+    """``channels`` without repeats, after checking that ``data`` is a :class:`FitData`
+    (``TypeError``) and each channel is known (:class:`FitError`)."""
+    if not isinstance(data, FitData):
+        raise TypeError(
+            "data must be a FitData (see load_csv, from_arrays, from_pandas), "
+            f"not {type(data).__name__}"
+        )
+    chans = list(dict.fromkeys(channels))
+    for c in chans:
+        if c not in CHANNELS:
+            raise FitError(f"unknown channel '{c}'; known channels: fx, fy, mz")
+    return chans

@@ -27,7 +27,7 @@ import numpy.typing as npt
 from .. import _tiretrac
 from .._tiretrac import FitError, TireParams
 from ..units import UnitSystem
-from .data import CHANNELS, LEVEL_KEYS, FitData
+from .data import LEVEL_KEYS, FitData, checked
 
 __all__ = ["LAW_PARAMETERS", "RangeFit", "default_laws", "fit_operating_range"]
 
@@ -103,7 +103,7 @@ def _level_groups(data: FitData, relative_gap: float) -> tuple[np.ndarray, dict[
     rows of the largest) and the levels found."""
     keys = [k for k in LEVEL_KEYS if k == "load" or getattr(data, k) is not None]
     levels = {k: data.levels(k, relative_gap if k == "load" else None) for k in keys}
-    combos = list(zip(*(levels[k].ids.tolist() for k in keys)))
+    combos = list(zip(*(levels[k].ids.tolist() for k in keys), strict=True))
     counts: dict[tuple[int, ...], int] = {}
     for c in combos:
         counts[c] = counts.get(c, 0) + 1
@@ -272,30 +272,38 @@ class RangeFit:
         :meth:`predict`)."""
         d = json.loads(Path(path).read_text(encoding="utf-8"))
         try:
-            return RangeFit(
-                model=d["model"],
-                params=TireParams(**d["params"]),
-                laws={k: float(d["laws"][k]) for k in LAW_PARAMETERS},
-                free=list(d["free"]),
-                values=dict(d["values"]),
-                stderr=dict(d["stderr"]),
-                bounds={k: (float(v[0]), float(v[1])) for k, v in d["bounds"].items()},
-                correlation=d["correlation"],
-                held=d["held"],
-                undetermined=d["undetermined"],
-                pooled=d["pooled"],
-                groups=d["groups"],
-                mean_group_nrmse=d["mean_group_nrmse"],
-                rows=int(d["rows"]),
-                rows_fitted=int(d["rows_fitted"]),
-                iterations=int(d["iterations"]),
-                evaluations=int(d["evaluations"]),
-                converged=bool(d["converged"]),
-                termination=str(d["termination"]),
-                units=UnitSystem.parse(d["units"]),
+            return RangeFit._of(
+                d, params=TireParams(**d["params"]), units=UnitSystem.parse(d["units"])
             )
-        except (KeyError, TypeError, IndexError) as e:
+        except (KeyError, TypeError, IndexError, AttributeError) as e:
             raise FitError(f"{path}: not a saved operating-range fit ({e})") from None
+
+    @staticmethod
+    def _of(d: Mapping[str, Any], **given: Any) -> RangeFit:
+        """A fit from the dict of :meth:`to_dict` (or of the Rust fit), ``given``
+        replacing entries (``params``, ``units``, ``levels``, ``data``)."""
+        return RangeFit(
+            model=d["model"],
+            params=given.pop("params", None) or d["params"],
+            laws={k: float(d["laws"][k]) for k in LAW_PARAMETERS},
+            free=list(d["free"]),
+            values=dict(d["values"]),
+            stderr=dict(d["stderr"]),
+            bounds={k: (float(v[0]), float(v[1])) for k, v in d["bounds"].items()},
+            correlation=d["correlation"],
+            held=list(d["held"]),
+            undetermined=list(d["undetermined"]),
+            pooled=dict(d["pooled"]),
+            groups=list(d["groups"]),
+            mean_group_nrmse=dict(d["mean_group_nrmse"]),
+            rows=int(d["rows"]),
+            rows_fitted=int(d["rows_fitted"]),
+            iterations=int(d["iterations"]),
+            evaluations=int(d["evaluations"]),
+            converged=bool(d["converged"]),
+            termination=str(d["termination"]),
+            **given,
+        )
 
     def report(self) -> str:
         """A text report: parameters with standard errors, held and undetermined ones
@@ -404,15 +412,7 @@ def fit_operating_range(
 
     Raises :class:`FitError` (unknown model or parameter, too little data, more than 15
     free parameters) or the core's errors."""
-    if not isinstance(data, FitData):
-        raise TypeError(
-            "data must be a FitData (see load_csv, from_arrays, from_pandas), "
-            f"not {type(data).__name__}"
-        )
-    chans = list(dict.fromkeys(channels))
-    for c in chans:
-        if c not in CHANNELS:
-            raise FitError(f"unknown channel '{c}'; known channels: fx, fy, mz")
+    chans = checked(data, channels)
     try:
         name = _tiretrac.registry_name(model)
     except KeyError as e:
@@ -461,27 +461,4 @@ def fit_operating_range(
     cols.pop("pressure", None)
     # The Rust options index camber, pressure and groups by the row of these columns.
     r = _tiretrac.fit_range_run(name, cols, options)
-    return RangeFit(
-        model=r["model"],
-        params=r["params"],
-        laws=dict(r["laws"]),
-        free=list(r["free"]),
-        values=dict(r["values"]),
-        stderr=dict(r["stderr"]),
-        bounds={k: tuple(v) for k, v in r["bounds"].items()},
-        correlation=r["correlation"],
-        held=list(r["held"]),
-        undetermined=list(r["undetermined"]),
-        pooled=dict(r["pooled"]),
-        groups=list(r["groups"]),
-        mean_group_nrmse=dict(r["mean_group_nrmse"]),
-        rows=int(r["rows"]),
-        rows_fitted=int(r["rows_fitted"]),
-        iterations=int(r["iterations"]),
-        evaluations=int(r["evaluations"]),
-        converged=bool(r["converged"]),
-        termination=str(r["termination"]),
-        units=data.units,
-        levels=levels,
-        data=data,
-    )
+    return RangeFit._of(r, units=data.units, levels=levels, data=data)
