@@ -27,8 +27,13 @@ def test_one_kfold_default_for_python_and_the_cli() -> None:
 
 
 def test_the_docstring_names_the_exact_jacobian() -> None:
-    doc = fitting.__doc__ or ""
-    assert "central differences" not in doc.lower() and "exact" in doc
+    doc = " ".join((fitting.__doc__ or "").split())
+    assert "exact" in doc
+    # Only the operating-range fit, which differentiates the whole chain of laws, camber
+    # and model, takes central differences.
+    for sentence in doc.split(". "):
+        if "central differences" in sentence.lower():
+            assert "operating-range fit" in sentence, sentence
     d = fitting.from_arrays(
         sx=np.linspace(0, 0.5, 20), alpha=0.0, fz=4000.0, v=10.0,
         fx=-4000.0 * np.tanh(8 * np.linspace(0, 0.5, 20)),
