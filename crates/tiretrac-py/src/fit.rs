@@ -587,7 +587,7 @@ pub fn fit_run<'py>(
 }
 
 /// The laws from a dict of their 14 parameters (every key required).
-fn laws_from(d: &Bound<'_, PyDict>) -> PyResult<RangeLaws> {
+pub(crate) fn laws_from(d: &Bound<'_, PyDict>) -> PyResult<RangeLaws> {
     let mut v = [0.0; 14];
     for (slot, p) in v.iter_mut().zip(RangeLaws::PARAMETERS.iter()) {
         *slot = d

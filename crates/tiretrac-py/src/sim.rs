@@ -5,6 +5,7 @@
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use tiretrac_core::{
     sim::load::LoadPoint, sim::load::LoadScaling, sim::load::LoadTable,
     sim::saturation::evaluate_saturating, sim::spin::SpinWheel, sim::spin::Torques,
@@ -20,6 +21,24 @@ use crate::tire::PyTireParams;
 
 fn core<T>(r: Result<T, tiretrac_core::Error>) -> PyResult<T> {
     r.map_err(|e| CoreError::from(e).into())
+}
+
+/// The operating range from the `laws=` keyword (a dict of the 14 law parameters) or
+/// the `load_scaling=` / `load_table=` keywords (at most one of the three).
+fn operating_range(
+    scaling: Option<(f64, f64, f64, f64)>,
+    table: Option<Vec<(f64, f64, f64, f64)>>,
+    laws: Option<&Bound<'_, PyDict>>,
+) -> PyResult<OperatingRange> {
+    if let Some(d) = laws {
+        if scaling.is_some() || table.is_some() {
+            return Err(PyValueError::new_err(
+                "give laws, load_scaling or load_table, not more than one",
+            ));
+        }
+        return Ok(OperatingRange::Laws(crate::fit::laws_from(d)?));
+    }
+    load_dependence(scaling, table)
 }
 
 /// The load dependence from the `load_scaling=` / `load_table=` keywords (at most one).
@@ -50,22 +69,31 @@ fn load_dependence(
     }
 }
 
+/// The operating-range keywords of `Wheel` and `SpinWheel`.
+struct Range<'a, 'py> {
+    load_scaling: Option<(f64, f64, f64, f64)>,
+    load_table: Option<Vec<(f64, f64, f64, f64)>>,
+    laws: Option<&'a Bound<'py, PyDict>>,
+    pressure: Option<f64>,
+}
+
 /// The core's wheel for `model` from the keywords of `Wheel` and `SpinWheel`.
 fn wheel<M: TractionModel>(
     model: M,
     low_speed: f64,
     low_speed_damping: f64,
     relaxation_lengths: Option<(f64, f64)>,
-    load_scaling: Option<(f64, f64, f64, f64)>,
-    load_table: Option<Vec<(f64, f64, f64, f64)>>,
+    range: Range<'_, '_>,
 ) -> PyResult<Wheel<M>> {
-    let load = load_dependence(load_scaling, load_table)?;
+    let load = operating_range(range.load_scaling, range.load_table, range.laws)?;
     let relaxation = match relaxation_lengths {
         None => Relaxation::FromTire,
         Some((x, y)) => Relaxation::Given(core(RelaxationLengths::new(x, y))?),
     };
     let low_speed = core(LowSpeed::new(low_speed, low_speed_damping))?;
-    Ok(Wheel::new(model, relaxation, low_speed).with_load(load))
+    Ok(Wheel::new(model, relaxation, low_speed)
+        .with_load(load)
+        .with_pressure(range.pressure))
 }
 
 /// The result of one :meth:`Wheel.step`: wheel-frame forces and what was evaluated.
@@ -153,7 +181,12 @@ impl PyWheelStep {
 /// ``model``: any model object; ``low_speed`` [length/time]: the low-speed band
 /// ``v_low``; ``low_speed_damping`` [-]: the damping gain there;
 /// ``relaxation_lengths``: ``(sigma_x, sigma_y)`` [length], default from the tire
-/// (``L/2 + C/K``). Raises ``ValueError`` for invalid parameters.
+/// (``L/2 + C/K``); ``load_scaling`` / ``load_table``: load dependence as in
+/// :func:`tire_at_load`, or ``laws``: the operating-range laws (a dict of the 14 law
+/// parameters, e.g. ``RangeFit.laws``; the model's tyre is the one at their reference
+/// condition), at most one of the three (default: off); ``pressure``: the inflation
+/// pressure for the laws (default: their nominal one). Raises ``ValueError`` for invalid
+/// parameters.
 #[pyclass(name = "Wheel", module = "tiretrac")]
 pub struct PyWheel {
     wheel: Wheel<crate::engine::Kernel>,
@@ -164,8 +197,10 @@ impl PyWheel {
     #[new]
     #[pyo3(signature = (
         model, *, low_speed = 0.5, low_speed_damping = 0.05, relaxation_lengths = None,
-        load_scaling = None, load_table = None
+        load_scaling = None, load_table = None, laws = None, pressure = None
     ))]
+    // The Python signature: keywords.
+    #[allow(clippy::too_many_arguments)]
     fn new(
         model: PyRef<'_, PyModel>,
         low_speed: f64,
@@ -173,26 +208,35 @@ impl PyWheel {
         relaxation_lengths: Option<(f64, f64)>,
         load_scaling: Option<(f64, f64, f64, f64)>,
         load_table: Option<Vec<(f64, f64, f64, f64)>>,
+        laws: Option<Bound<'_, PyDict>>,
+        pressure: Option<f64>,
     ) -> PyResult<Self> {
+        let range = Range {
+            load_scaling,
+            load_table,
+            laws: laws.as_ref(),
+            pressure,
+        };
         Ok(Self {
             wheel: wheel(
                 model.core().clone(),
                 low_speed,
                 low_speed_damping,
                 relaxation_lengths,
-                load_scaling,
-                load_table,
+                range,
             )?,
         })
     }
 
     /// Advance the transient slips over ``dt`` [time] with the wheel motion held
     /// (``vx``, ``vy`` [length/time] wheel-frame travel velocity, ``omega`` [rad/time]
-    /// spin, ``rolling_radius`` [length]) and the load ``fz``, then evaluate. Exact for
-    /// any ``dt >= 0``. The state changes only when the step succeeds; errors raise
+    /// spin, ``rolling_radius`` [length], ``camber`` [rad], SAE sense: the top leaning
+    /// to ``+y``) and the load ``fz``, then evaluate. Exact for any ``dt >= 0``. A
+    /// non-zero camber needs ``laws`` (it reaches the model as its equivalent slip
+    /// angle). The state changes only when the step succeeds; errors raise
     /// ``ValueError``.
-    #[pyo3(signature = (dt, vx, vy, omega, rolling_radius, fz))]
-    // The Python signature: the motion's four components as keywords, not a struct.
+    #[pyo3(signature = (dt, vx, vy, omega, rolling_radius, fz, camber = 0.0))]
+    // The Python signature: the motion's components as keywords, not a struct.
     #[allow(clippy::too_many_arguments)]
     fn step(
         &mut self,
@@ -203,8 +247,9 @@ impl PyWheel {
         omega: f64,
         rolling_radius: f64,
         fz: f64,
+        camber: f64,
     ) -> PyResult<PyWheelStep> {
-        let motion = WheelMotion::new(vx, vy, omega, rolling_radius);
+        let motion = WheelMotion::new(vx, vy, omega, rolling_radius).with_camber(camber);
         let s = core(self.wheel.step(dt, &motion, fz))?;
         PyWheelStep::new(py, &s)
     }
@@ -243,7 +288,7 @@ impl PySpinWheel {
     #[pyo3(signature = (
         model, *, inertia, rolling_radius, omega = 0.0, low_speed = 0.5,
         low_speed_damping = 0.05, relaxation_lengths = None, load_scaling = None,
-        load_table = None
+        load_table = None, laws = None, pressure = None
     ))]
     // The Python signature: keywords, as `Wheel`'s plus the spin's.
     #[allow(clippy::too_many_arguments)]
@@ -257,7 +302,15 @@ impl PySpinWheel {
         relaxation_lengths: Option<(f64, f64)>,
         load_scaling: Option<(f64, f64, f64, f64)>,
         load_table: Option<Vec<(f64, f64, f64, f64)>>,
+        laws: Option<Bound<'_, PyDict>>,
+        pressure: Option<f64>,
     ) -> PyResult<Self> {
+        let range = Range {
+            load_scaling,
+            load_table,
+            laws: laws.as_ref(),
+            pressure,
+        };
         let crate::engine::Kernel::Closed(closed) = *model.core() else {
             return Err(PyValueError::new_err(
                 "SpinWheel needs a closed-form model (its slope comes from the model kernel)",
@@ -268,8 +321,7 @@ impl PySpinWheel {
             low_speed,
             low_speed_damping,
             relaxation_lengths,
-            load_scaling,
-            load_table,
+            range,
         )?;
         Ok(Self {
             wheel: core(SpinWheel::new(wheel, inertia, rolling_radius, omega))?,

@@ -244,3 +244,22 @@ def test_evaluate_broadcasts_camber_and_pressure_like_the_other_inputs(fitted, r
         fitted.evaluate(sx=0.1, alpha=0.0, fz=3000.0, v=10.0, camber=2.0)
     with pytest.raises(ValueError, match="sakai"):
         fitted.evaluate(sx=1.5, alpha=0.0, fz=3000.0, v=10.0)
+
+
+def test_the_simulator_wheel_steps_the_fitted_tyre_with_its_laws_and_camber(fitted) -> None:
+    """``sim.Wheel(model, laws=fit.laws)``: load, pressure and camber act as in the fit;
+    a free-rolling wheel settles on the force ``RangeFit.evaluate`` gives there."""
+    model = tt.model(fitted.model, fitted.params)
+    p = 2.0e5
+    wheel = tt.sim.Wheel(model, laws=fitted.laws, pressure=p)
+    r, v, fz, gamma = 0.3, 12.0, 3500.0, math.radians(3.0)
+    for _ in range(3000):
+        s = wheel.step(1e-3, vx=v, vy=0.0, omega=v / r, rolling_radius=r, fz=fz, camber=gamma)
+    want = fitted.evaluate(sx=s.sx, alpha=0.0, fz=fz, v=v, camber=gamma, pressure=p)
+    assert s.fy > 0.0  # toward the lean
+    assert s.fy == pytest.approx(float(want["fy"]), rel=1e-6)
+    with pytest.raises(ValueError, match="undefined|laws"):
+        tt.sim.Wheel(model).step(1e-3, vx=v, vy=0.0, omega=v / r, rolling_radius=r, fz=fz,
+                                 camber=gamma)
+    with pytest.raises(ValueError, match="not more than one"):
+        tt.sim.Wheel(model, laws=fitted.laws, load_scaling=(3000.0, 0.5, 0.3, 0.3))

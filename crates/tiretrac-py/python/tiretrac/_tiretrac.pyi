@@ -852,8 +852,11 @@ class Wheel:
     ``model``: any model object; ``low_speed`` [length/time]: the low-speed band
     ``v_low``; ``low_speed_damping`` [-]: the damping gain there; ``relaxation_lengths``:
     ``(sigma_x, sigma_y)`` [length], default from the tire (``L/2 + C/K``);
-    ``load_scaling`` / ``load_table``: load dependence as in :func:`tire_at_load` (off by
-    default). Raises ``ValueError`` for invalid parameters.
+    ``load_scaling`` / ``load_table``: load dependence as in :func:`tire_at_load`, or
+    ``laws``: the operating-range laws (a dict of the 14 law parameters, e.g.
+    ``RangeFit.laws``; the model's tyre is the one at their reference condition), at most
+    one of the three (default: off); ``pressure``: the inflation pressure for the laws
+    (default: their nominal one). Raises ``ValueError`` for invalid parameters.
     """
 
     def __new__(
@@ -865,14 +868,25 @@ class Wheel:
         relaxation_lengths: tuple[float, float] | None = None,
         load_scaling: tuple[float, float, float, float] | None = None,
         load_table: list[tuple[float, float, float, float]] | None = None,
+        laws: dict[str, float] | None = None,
+        pressure: float | None = None,
     ) -> Self: ...
     def step(
-        self, dt: float, vx: float, vy: float, omega: float, rolling_radius: float, fz: float
+        self,
+        dt: float,
+        vx: float,
+        vy: float,
+        omega: float,
+        rolling_radius: float,
+        fz: float,
+        camber: float = 0.0,
     ) -> WheelStep:
         """Advance the transient slips over ``dt`` [time] with the wheel motion held
         (``vx``, ``vy`` [length/time] wheel-frame travel velocity, ``omega`` [rad/time]
-        spin, ``rolling_radius`` [length]) and the load ``fz``, then evaluate. Exact for
-        any ``dt >= 0``. The state changes only when the step succeeds; errors raise
+        spin, ``rolling_radius`` [length], ``camber`` [rad], SAE sense: the top leaning
+        to ``+y``) and the load ``fz``, then evaluate. Exact for any ``dt >= 0``. A
+        non-zero camber needs ``laws`` (it reaches the model as its equivalent slip
+        angle). The state changes only when the step succeeds; errors raise
         ``ValueError``."""
     @property
     def state(self) -> tuple[float, float]:
@@ -904,6 +918,8 @@ class SpinWheel:
         relaxation_lengths: tuple[float, float] | None = None,
         load_scaling: tuple[float, float, float, float] | None = None,
         load_table: list[tuple[float, float, float, float]] | None = None,
+        laws: dict[str, float] | None = None,
+        pressure: float | None = None,
     ) -> Self: ...
     def step(
         self,
