@@ -7,7 +7,6 @@ from __future__ import annotations
 import inspect
 import io
 import json
-import time
 from pathlib import Path
 
 import numpy as np
@@ -28,8 +27,13 @@ def test_one_kfold_default_for_python_and_the_cli() -> None:
 
 
 def test_the_docstring_names_the_exact_jacobian() -> None:
-    doc = fitting.__doc__ or ""
-    assert "central differences" not in doc.lower() and "exact" in doc
+    doc = " ".join((fitting.__doc__ or "").split())
+    assert "exact" in doc
+    # Only the operating-range fit, which differentiates the whole chain of laws, camber
+    # and model, takes central differences.
+    for sentence in doc.split(". "):
+        if "central differences" in sentence.lower():
+            assert "operating-range fit" in sentence, sentence
     d = fitting.from_arrays(
         sx=np.linspace(0, 0.5, 20), alpha=0.0, fz=4000.0, v=10.0,
         fx=-4000.0 * np.tanh(8 * np.linspace(0, 0.5, 20)),
@@ -123,23 +127,18 @@ def test_cli_tyre_header_and_subcommand_usage(
     assert err.startswith("usage: tiretrac table"), err
 
 
-def test_moment_fits_cost_at_most_three_forces_fits() -> None:
+def test_moment_fits_converge_without_running_to_the_limit() -> None:
     """Mz fits on combined-slip data took 5-18 times the forces fits: one optimiser run
     crept to the evaluation limit, and every run iterated to the crate's 30-eps
-    tolerance. CPU time of the fits in this process (robust to other load on the
-    machine), summed over the models with a moment."""
+    tolerance. Every best run converges here, well inside its limit of 200 evaluations
+    per free parameter; the time against the forces fits is measured by
+    ``benches/python/fit_moment.py`` (not asserted: the machine's load is no test)."""
     c = programme(loads=(1000.0, 2500.0, 4000.0, 5500.0), alphas_deg=(0, 1, 2, 4, 6, 8),
                   sweep_points=40, transition_points=0)
     d = fitting.from_arrays(**{k: c[k] for k in ("sx", "alpha", "fz", "v", "fx", "fy", "mz")})
     models = [m for m, cls in tt.MODELS.items() if cls(d.units.tire()).has_aligning_moment]
     assert len(models) == 4
-
-    def cpu(channels):
-        t = time.process_time()
-        results = [tt.fit(d, m, channels=channels) for m in models]
-        return time.process_time() - t, results
-
-    forces, _ = cpu(["fx", "fy"])
-    moment, results = cpu(["mz"])
-    assert moment <= 3.0 * forces, (moment, forces)
+    results = [tt.fit(d, m, channels=["mz"]) for m in models]
     assert all(r.converged for r in results)
+    # Measured: 26, 24, 29 and 38 evaluations for 4-5 free parameters.
+    assert all(r.evaluations < 20 * (len(r.free) + 1) for r in results)

@@ -373,7 +373,7 @@ impl<M: TractionModel + Sized> Wheel<M> {
         let v_low = self.low_speed.speed;
         let (advanced, f) = self.with_model(fz, |model, sigma| {
             let a = self.advance(model.tire(), sigma, dt, motion);
-            let offsets = self.offsets(motion);
+            let offsets = self.offsets(motion, model.tire());
             let f = evaluate_wheel_with(
                 model,
                 a.slip,
@@ -388,15 +388,17 @@ impl<M: TractionModel + Sized> Wheel<M> {
         Ok(self.commit(fz, &advanced, &f))
     }
 
-    /// The wheel's camber in `motion` and the tyre's offsets (ply steer and conicity of
-    /// the operating range), as [`evaluate_wheel_with`] takes them.
+    /// The wheel's camber in `motion` and the tyre's offsets (ply steer, conicity and
+    /// the camber's equivalent slip of the operating range, for `tire`, the tyre at the
+    /// wheel's load), as [`evaluate_wheel_with`] takes them.
     #[inline(always)]
-    pub(crate) fn offsets(&self, motion: &WheelMotion) -> Offsets {
+    pub(crate) fn offsets(&self, motion: &WheelMotion, tire: &TireParams) -> Offsets {
         let (ply_steer, conicity) = self.load.offsets();
         Offsets {
             camber: motion.camber,
             ply_steer,
             conicity,
+            camber_slip: self.load.camber_slip(tire),
         }
     }
 
@@ -834,9 +836,18 @@ mod range_tests {
         let ratio = per_load(2.0 * fz0, None) / per_load(fz0, None);
         let want = libm::pow(2.0, 0.28 - 1.0);
         assert!((ratio / want - 1.0).abs() < 0.05, "{ratio} vs {want}");
-        // Higher pressure, shorter contact, lower stiffness.
-        let hi = per_load(fz0, Some(1.25 * laws.nominal_pressure));
-        assert!(hi < per_load(fz0, None));
+        // Higher pressure: a shorter contact and a stiffer carcass; with the FR70-14's
+        // share outside the tread (0.7) the carcass wins (Calpha 8000 -> 8099 lb/rad at
+        // 28 psi, docs/derivations/10-operating-range.md); a pure brush softens.
+        let p_hi = Some(1.25 * laws.nominal_pressure);
+        assert!(per_load(fz0, p_hi) > per_load(fz0, None));
+        let mut brush = laws;
+        brush.cornering_compliance_share = 0.0;
+        let brush_fy = |p: Option<f64>| {
+            let mut w = laws_wheel("hsri_nbs_1", brush).with_pressure(p);
+            -steady_fy(&mut w, fz0).0
+        };
+        assert!(brush_fy(p_hi) < brush_fy(None));
     }
 
     #[test]
@@ -865,12 +876,43 @@ mod range_tests {
         assert!((rev - 0.01 * fz).abs() < 1e-9 * fz, "{rev}");
     }
 
+    /// With the laws camber reaches the model as its equivalent slip angle: a free-rolling
+    /// wheel leaning right is pushed right (report `+y`) by the force `RangeLaws::point`
+    /// gives; without laws the model refuses the camber.
     #[test]
-    fn camber_reaches_the_model_which_refuses_it() {
-        let mut w = laws_wheel("goodyear", RangeLaws::fr70_14_si());
-        let m = WheelMotion::new(15.0, 0.0, 50.0, 0.3);
-        assert!(w.step(1e-3, &m.with_camber(0.0), 3000.0).is_ok());
-        let err = w.step(1e-3, &m.with_camber(0.02), 3000.0).unwrap_err();
+    fn camber_reaches_the_model_through_the_laws() {
+        let laws = RangeLaws::fr70_14_si();
+        let mut w = laws_wheel("goodyear", laws);
+        let fz = 3000.0;
+        let m = WheelMotion::new(15.0, 0.0, 50.0, 0.3).with_camber(0.02);
+        let mut last = None;
+        for _ in 0..2000 {
+            last = Some(w.step(1e-3, &m, fz).unwrap());
+        }
+        let step = last.unwrap();
+        let base = TireParams::fr70_14_si();
+        let op = OperatingPoint::new(step.op.sx, 0.0, fz, m.speed()).with_camber(0.02);
+        let p = laws.point(&base, &op, "goodyear").unwrap();
+        let want = p.finish(
+            AnyModel::from_name("goodyear", p.tire)
+                .unwrap()
+                .evaluate(&p.op)
+                .unwrap(),
+        );
+        assert!(want.fy > 0.0);
+        assert!(
+            (step.traction.fy - want.fy).abs() < 1e-6 * want.fy,
+            "{} {}",
+            step.traction.fy,
+            want.fy
+        );
+        let model = AnyModel::from_name("goodyear", base).unwrap();
+        let mut off = Wheel::new(
+            model,
+            Relaxation::FromTire,
+            LowSpeed::new(0.5, 0.05).unwrap(),
+        );
+        let err = off.step(1e-3, &m, fz).unwrap_err();
         assert!(
             matches!(
                 err,
