@@ -422,3 +422,215 @@ pub(crate) fn derivatives<M: Kernel + TractionModel + ?Sized>(
         },
     })
 }
+
+/// The derivatives of one output through the operating-range laws
+/// ([`AnyModel::range_derivatives`]): with respect to the operating point's four inputs
+/// (the load with the laws' load dependence), its camber and its inflation pressure.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RangeGradient {
+    /// `d/dsx` [output/unit slip].
+    pub sx: f64,
+    /// `d/dalpha` [output/rad].
+    pub alpha: f64,
+    /// `d/dFz` [output/force]: the model's own and through the tyre the laws give at
+    /// the load.
+    pub fz: f64,
+    /// `d/dV` [output/(length/time)].
+    pub v: f64,
+    /// `d/dgamma` [output/rad]: through the camber's equivalent slip angle.
+    pub camber: f64,
+    /// `d/dp` [output/pressure]: through the tyre the laws give at the pressure.
+    pub pressure: f64,
+}
+
+/// `d(Fx, Fy, Mz)/d(sx, alpha, Fz, V, gamma, p)` through the operating-range laws.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RangeJacobian {
+    /// Derivatives of `Fx`.
+    pub fx: RangeGradient,
+    /// Derivatives of `Fy`.
+    pub fy: RangeGradient,
+    /// Derivatives of `Mz`; `None` for a model without an aligning moment.
+    pub mz: Option<RangeGradient>,
+}
+
+impl AnyModel {
+    /// The model (its tyre the one at the laws' reference condition) evaluated at `op`
+    /// through `laws` ([`RangeLaws::point`](crate::types::range::RangeLaws::point)) and
+    /// the derivatives of `Fx`, `Fy`, `Mz` with respect to `sx`, `alpha`, `Fz`, `V`, the
+    /// camber and the pressure, by the chain rule: the model's exact derivatives at the
+    /// point (with respect to its inputs and the nine tyre parameters) times the exact
+    /// derivatives of the laws' tyre with respect to `Fz` and `p` (dual numbers through
+    /// [`RangeLaws::tire_data`](crate::types::range::RangeLaws::tire_data)) and of the
+    /// equivalent slip angle with respect to `sx`, `alpha`, `gamma` and the contact
+    /// length. One-sided where the model's are (module documentation).
+    ///
+    /// # Errors
+    /// As [`RangeLaws::point`](crate::types::range::RangeLaws::point) and
+    /// [`derivatives`](Self::derivatives); [`DomainError::Undefined`] for laws with a
+    /// conicity (its force follows the adhesion limit, whose derivative the models do
+    /// not give).
+    pub fn range_derivatives(
+        &self,
+        laws: &crate::types::range::RangeLaws,
+        op: &OperatingPoint,
+    ) -> Result<(Traction, RangeJacobian), Error> {
+        let name = self.name();
+        if laws.conicity != 0.0 {
+            return Err(Error::OutOfDomain {
+                model: name,
+                reason: DomainError::Undefined(
+                    "derivatives through the laws need conicity = 0 (its force follows the \
+                     adhesion limit, whose derivative is not available)",
+                ),
+            });
+        }
+        let base = self.tire();
+        let point = laws.point(base, op, name)?;
+        let model = self.with_tire(point.tire);
+        let (t, d) = model.evaluate_with_derivatives(&point.op)?;
+        // The laws' tyre against (Fz, p): dual numbers seeded in Fz (0) and p (1).
+        let p0 = op.pressure.unwrap_or(laws.nominal_pressure);
+        let dtire: [[f64; 2]; 9] = if op.fz > 0.0 {
+            let cst = |x: f64| Dual::<2>::seeded(x, None);
+            let b = base.data();
+            let dual_base = TireData {
+                contact_length: cst(b.contact_length),
+                carcass_stiffness_x: cst(b.carcass_stiffness_x),
+                carcass_stiffness_y: cst(b.carcass_stiffness_y),
+                braking_stiffness: cst(b.braking_stiffness),
+                cornering_stiffness: cst(b.cornering_stiffness),
+                static_friction: cst(b.static_friction),
+                speed_sensitivity: cst(b.speed_sensitivity),
+                sliding_friction_x: cst(b.sliding_friction_x),
+                sliding_friction_y: cst(b.sliding_friction_y),
+            };
+            let dual_laws = crate::types::range::RangeLaws::from_array(laws.to_array().map(cst));
+            let at = dual_laws.tire_data(
+                &dual_base,
+                Dual::<2>::seeded(op.fz, Some(0)),
+                Dual::<2>::seeded(p0, Some(1)),
+            );
+            Param::ALL.map(|q| q.get(&at).d)
+        } else {
+            [[0.0; 2]; 9]
+        };
+        // The equivalent slip angle tan(a) = tan(alpha + ps) - (1 - sx) sin(g) c,
+        // c = k_g L / (6 R).
+        let l = point.tire.contact_length();
+        let c = laws.camber_slip(l);
+        let (sg, cg) = libm::sincos(op.camber);
+        let ta = libm::tan(point.op.alpha);
+        let t0 = libm::tan(op.alpha + laws.ply_steer);
+        let w = 1.0 / (1.0 + ta * ta);
+        let da_dalpha = (1.0 + t0 * t0) * w;
+        let da_dsx = sg * c * w;
+        let da_dgamma = -(1.0 - op.sx) * cg * c * w;
+        let da_dl = -(1.0 - op.sx) * sg * (c / l) * w;
+        let dl = dtire[Param::ContactLength.index()];
+        let chain = |g: InputGradient, pg: ParamGradient| {
+            let through = |k: usize| {
+                Param::ALL
+                    .iter()
+                    .map(|q| pg[*q] * dtire[q.index()][k])
+                    .sum::<f64>()
+                    + g.alpha * da_dl * dl[k]
+            };
+            RangeGradient {
+                sx: g.sx + g.alpha * da_dsx,
+                alpha: g.alpha * da_dalpha,
+                fz: g.fz + through(0),
+                v: g.v,
+                camber: g.alpha * da_dgamma,
+                pressure: through(1),
+            }
+        };
+        let jac = RangeJacobian {
+            fx: chain(d.inputs.fx, d.params.fx),
+            fy: chain(d.inputs.fy, d.params.fy),
+            mz: d.inputs.mz.zip(d.params.mz).map(|(g, pg)| chain(g, pg)),
+        };
+        Ok((point.finish(t), jac))
+    }
+}
+
+#[cfg(test)]
+mod range_tests {
+    use super::*;
+    use crate::models::ModelName;
+    use crate::types::params::TireParams;
+    use crate::types::range::RangeLaws;
+
+    /// Every derivative through the laws equals a central difference of the evaluation
+    /// through the laws, for every model, at loads and pressures off the reference, with
+    /// camber, ply steer and load-dependent friction and stiffness.
+    #[test]
+    fn range_derivatives_are_central_differences() {
+        let mut laws = RangeLaws::fr70_14_si();
+        laws.ply_steer = 0.003;
+        laws.camber_thrust_factor = 1.7;
+        laws.friction_pressure_slope = 0.2;
+        let base = TireParams::fr70_14_si();
+        let p0 = laws.nominal_pressure;
+        let points = [
+            OperatingPoint::new(0.05, 0.03, 3000.0, 20.0)
+                .with_camber(0.04)
+                .with_pressure(Some(1.1 * p0)),
+            OperatingPoint::new(-0.1, -0.06, 6000.0, 12.0)
+                .with_camber(-0.03)
+                .with_pressure(Some(0.9 * p0)),
+            OperatingPoint::new(0.3, 0.1, 4448.0, 25.0).with_pressure(Some(p0)),
+        ];
+        for &name in ModelName::ALL {
+            let model = AnyModel::new(name, base);
+            for op in points {
+                let eval = |op: OperatingPoint| {
+                    let p = laws.point(&base, &op, name.as_str()).unwrap();
+                    let t = p.finish(name.build(p.tire).evaluate(&p.op).unwrap());
+                    [t.fx, t.fy, t.mz.unwrap_or(0.0)]
+                };
+                let (t, j) = model.range_derivatives(&laws, &op).unwrap();
+                let direct = eval(op);
+                assert_eq!([t.fx, t.fy, t.mz.unwrap_or(0.0)], direct);
+                let grads = [Some(j.fx), Some(j.fy), j.mz];
+                type Get = fn(&RangeGradient) -> f64;
+                type Shift = fn(OperatingPoint, f64) -> OperatingPoint;
+                let cases: [(f64, Get, Shift); 6] = [
+                    (1e-6, |g| g.sx, |o, h| OperatingPoint { sx: o.sx + h, ..o }),
+                    (
+                        1e-6,
+                        |g| g.alpha,
+                        |o, h| OperatingPoint {
+                            alpha: o.alpha + h,
+                            ..o
+                        },
+                    ),
+                    (1e-2, |g| g.fz, |o, h| OperatingPoint { fz: o.fz + h, ..o }),
+                    (1e-5, |g| g.v, |o, h| OperatingPoint { v: o.v + h, ..o }),
+                    (1e-6, |g| g.camber, |o, h| o.with_camber(o.camber + h)),
+                    (
+                        1.0,
+                        |g| g.pressure,
+                        |o, h| o.with_pressure(o.pressure.map(|p| p + h)),
+                    ),
+                ];
+                for (k, (h, get, shift)) in cases.iter().enumerate() {
+                    let (a, b) = (eval(shift(op, *h)), eval(shift(op, -*h)));
+                    for out in 0..3 {
+                        let Some(g) = grads[out] else { continue };
+                        let fd = (a[out] - b[out]) / (2.0 * h);
+                        let exact = get(&g);
+                        let scale = (direct[out].abs() + 1.0) / [1.0, 1.0, op.fz, op.v, 1.0, p0][k];
+                        assert!(
+                            (fd - exact).abs() <= 1e-5 * scale.max(exact.abs()),
+                            "{name:?} {op:?} input {k} output {out}: {exact} vs {fd}"
+                        );
+                    }
+                }
+            }
+        }
+        laws.conicity = 0.01;
+        let model = AnyModel::new(ModelName::ALL[0], base);
+        assert!(model.range_derivatives(&laws, &points[0]).is_err());
+    }
+}

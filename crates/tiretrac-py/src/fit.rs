@@ -772,12 +772,32 @@ pub fn fit_range_evaluate<'py>(
     laws: &Bound<'py, PyDict>,
     data: &Bound<'py, PyDict>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let name: tiretrac_core::ModelName = tiretrac_fit::resolve(model)
-        .map_err(to_py)?
-        .parse()
-        .map_err(|_| PyFitError::new_err(format!("unknown model '{model}'")))?;
+    let name = model_name(model)?;
     let tire = tire.get().inner;
     let laws = laws_from(laws)?;
+    let ops = range_ops(data)?;
+    let n = ops.len();
+    let has_moment = tiretrac_core::TractionModel::has_aligning_moment(&name.build(tire));
+    let channels: Vec<Channel> = if has_moment {
+        vec![Channel::Fx, Channel::Fy, Channel::Mz]
+    } else {
+        vec![Channel::Fx, Channel::Fy]
+    };
+    let nc = channels.len();
+    let mut out = vec![0.0; n * nc];
+    py.detach(|| evaluate_range(name, &tire, &laws, &ops, &channels, &mut out))
+        .map_err(to_py)?;
+    let d = PyDict::new(py);
+    for (c, ch) in channels.iter().enumerate() {
+        let col: Vec<f64> = out.iter().skip(c).step_by(nc).copied().collect();
+        d.set_item(ch.name(), PyArray1::from_vec(py, col))?;
+    }
+    Ok(d)
+}
+
+/// The operating points of report-frame columns ``sx, alpha, fz, v`` and optional
+/// ``camber``, ``pressure`` (one per row).
+fn range_ops(data: &Bound<'_, PyDict>) -> PyResult<Vec<tiretrac_core::OperatingPoint>> {
     let need = |k: &str| -> PyResult<Vec<f64>> {
         opt_array(data, k)?
             .ok_or_else(|| PyFitError::new_err(format!("the data have no {k} column")))
@@ -799,29 +819,72 @@ pub fn fit_range_evaluate<'py>(
             )));
         }
     }
-    let ops: Vec<tiretrac_core::OperatingPoint> = (0..n)
+    Ok((0..n)
         .map(|i| {
             tiretrac_core::OperatingPoint::new(sx[i], alpha[i], fz[i], v[i])
                 .with_camber(camber.as_ref().map_or(0.0, |c| c[i]))
                 .with_pressure(pressure.as_ref().map(|p| p[i]))
         })
-        .collect();
-    let has_moment = tiretrac_core::TractionModel::has_aligning_moment(&name.build(tire));
-    let channels: Vec<Channel> = if has_moment {
-        vec![Channel::Fx, Channel::Fy, Channel::Mz]
-    } else {
-        vec![Channel::Fx, Channel::Fy]
-    };
-    let nc = channels.len();
-    let mut out = vec![0.0; n * nc];
-    py.detach(|| evaluate_range(name, &tire, &laws, &ops, &channels, &mut out))
-        .map_err(to_py)?;
-    let d = PyDict::new(py);
-    for (c, ch) in channels.iter().enumerate() {
-        let col: Vec<f64> = out.iter().skip(c).step_by(nc).copied().collect();
-        d.set_item(ch.name(), PyArray1::from_vec(py, col))?;
+        .collect())
+}
+
+/// The registry model called `model`.
+fn model_name(model: &str) -> PyResult<tiretrac_core::ModelName> {
+    tiretrac_fit::resolve(model)
+        .map_err(to_py)?
+        .parse()
+        .map_err(|_| PyFitError::new_err(format!("unknown model '{model}'")))
+}
+
+/// The derivatives of ``model`` (tyre ``tire`` at the reference condition) through the
+/// operating-range ``laws`` at the report-frame rows of ``data`` (as for
+/// :func:`fit_range_evaluate`): a dict ``output -> input -> array`` for the outputs
+/// ``fx, fy`` (and ``mz``) and the inputs ``sx, alpha, fz, v, camber, pressure``
+/// (``AnyModel::range_derivatives``). GIL released; rows in parallel.
+#[pyfunction]
+pub fn fit_range_derivatives<'py>(
+    py: Python<'py>,
+    model: &str,
+    tire: &Bound<'py, PyTireParams>,
+    laws: &Bound<'py, PyDict>,
+    data: &Bound<'py, PyDict>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use rayon::prelude::*;
+    use tiretrac_core::derivatives::RangeGradient;
+    let name = model_name(model)?;
+    let m = name.build(tire.get().inner);
+    let laws = laws_from(laws)?;
+    let ops = range_ops(data)?;
+    let has_moment = tiretrac_core::TractionModel::has_aligning_moment(&m);
+    let n_out = if has_moment { 3 } else { 2 };
+    let rows: Result<Vec<[RangeGradient; 3]>, tiretrac_core::Error> = py.detach(|| {
+        ops.par_iter()
+            .map(|op| {
+                let (_, j) = m.range_derivatives(&laws, op)?;
+                Ok([j.fx, j.fy, j.mz.unwrap_or_default()])
+            })
+            .collect()
+    });
+    let rows = rows.map_err(CoreError::from)?;
+    type Get = fn(&RangeGradient) -> f64;
+    let inputs: [(&str, Get); 6] = [
+        ("sx", |g| g.sx),
+        ("alpha", |g| g.alpha),
+        ("fz", |g| g.fz),
+        ("v", |g| g.v),
+        ("camber", |g| g.camber),
+        ("pressure", |g| g.pressure),
+    ];
+    let out = PyDict::new(py);
+    for (k, output) in ["fx", "fy", "mz"].iter().enumerate().take(n_out) {
+        let d = PyDict::new(py);
+        for (input, get) in inputs {
+            let col: Vec<f64> = rows.iter().map(|r| get(&r[k])).collect();
+            d.set_item(input, PyArray1::from_vec(py, col))?;
+        }
+        out.set_item(*output, d)?;
     }
-    Ok(d)
+    Ok(out)
 }
 
 /// Add the functions and the exception to the module.
@@ -839,5 +902,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit_run, m)?)?;
     m.add_function(wrap_pyfunction!(fit_range_run, m)?)?;
     m.add_function(wrap_pyfunction!(fit_range_evaluate, m)?)?;
+    m.add_function(wrap_pyfunction!(fit_range_derivatives, m)?)?;
     Ok(())
 }

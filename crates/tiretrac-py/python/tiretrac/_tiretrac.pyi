@@ -774,6 +774,14 @@ def fit_range_run(model: str, data: dict[str, Any], options: dict[str, Any]) -> 
     ``groups``, ``max_rows``, ``patience``, ``start_from_reference``; GIL released); the
     public interface is :func:`tiretrac.fitting.fit_operating_range`."""
 
+def fit_range_derivatives(
+    model: str, tire: TireParams, laws: dict[str, float], data: dict[str, Any]
+) -> dict[str, dict[str, np.ndarray]]:
+    """The derivatives of ``fx``, ``fy`` (and ``mz``) with respect to ``sx, alpha, fz,
+    v, camber, pressure`` through the operating-range ``laws`` at the rows of ``data`` (as
+    for :func:`fit_range_evaluate`); the public interface is
+    :meth:`tiretrac.fitting.RangeFit.derivatives`."""
+
 def fit_range_evaluate(
     model: str, tire: TireParams, laws: dict[str, float], data: dict[str, Any]
 ) -> dict[str, np.ndarray]:

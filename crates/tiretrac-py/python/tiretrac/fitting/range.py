@@ -217,20 +217,33 @@ class RangeFit:
         ``Model.evaluate``. Returns ``fx``, ``fy`` (and ``mz``) of the broadcast shape.
         Raises ``TypeError`` for non-real inputs and the core's domain errors (naming the
         model) for points outside it."""
-        alpha = _angle(alpha, alpha_deg, "alpha")
-        gamma = _angle(camber, camber_deg, "camber", default=0.0)
-        named = {"sx": sx, "alpha": alpha, "fz": fz, "v": v, "camber": gamma}
-        if pressure is not None:
-            named["pressure"] = pressure
-        arrays = {k: _real(k, x) for k, x in named.items()}
-        shaped = np.broadcast_arrays(*arrays.values())
-        shape = shaped[0].shape
-        cols = {
-            k: np.ascontiguousarray(a, dtype=np.float64).ravel()
-            for k, a in zip(arrays, shaped, strict=True)
-        }
+        cols, shape = _columns(sx, alpha, alpha_deg, fz, v, camber, camber_deg, pressure)
         out = _tiretrac.fit_range_evaluate(self.model, self.params, self.laws, cols)
         return {k: np.asarray(x).reshape(shape) for k, x in out.items()}
+
+    def derivatives(
+        self,
+        *,
+        sx: npt.ArrayLike,
+        alpha: npt.ArrayLike | None = None,
+        alpha_deg: npt.ArrayLike | None = None,
+        fz: npt.ArrayLike,
+        v: npt.ArrayLike,
+        camber: npt.ArrayLike | None = None,
+        camber_deg: npt.ArrayLike | None = None,
+        pressure: npt.ArrayLike | None = None,
+    ) -> dict[str, dict[str, np.ndarray]]:
+        """The exact derivatives of ``fx``, ``fy`` (and ``mz``) with respect to ``sx``,
+        ``alpha`` [per rad], ``fz`` (through the laws' load dependence too), ``v``,
+        ``camber`` [per rad] and ``pressure``, at the points of :meth:`evaluate` (the same
+        inputs, broadcast): ``{"fx": {"sx": array, ..., "pressure": array}, ...}``. The
+        core's ``AnyModel::range_derivatives``: the model's dual-number derivatives
+        chained with those of the laws and of the camber's equivalent slip angle. Raises
+        ``ValueError`` for laws with a conicity (its force follows the adhesion limit,
+        whose derivative is not available) and as :meth:`evaluate`."""
+        cols, shape = _columns(sx, alpha, alpha_deg, fz, v, camber, camber_deg, pressure)
+        out = _tiretrac.fit_range_derivatives(self.model, self.params, self.laws, cols)
+        return {o: {i: np.asarray(x).reshape(shape) for i, x in d.items()} for o, d in out.items()}
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict: model, units, tyre (``params``), laws, the fitted
@@ -351,6 +364,30 @@ class RangeFit:
             f"{'converged' if self.converged else 'not converged'} ({self.termination})"
         )
         return "\n".join(lines)
+
+
+def _columns(
+    sx: Any, alpha: Any, alpha_deg: Any, fz: Any, v: Any, camber: Any, camber_deg: Any,
+    pressure: Any,
+) -> tuple[dict[str, np.ndarray], tuple[int, ...]]:
+    """The inputs of :meth:`RangeFit.evaluate` as flat float64 columns (radians,
+    broadcast together) and their broadcast shape."""
+    named = {
+        "sx": sx,
+        "alpha": _angle(alpha, alpha_deg, "alpha"),
+        "fz": fz,
+        "v": v,
+        "camber": _angle(camber, camber_deg, "camber", default=0.0),
+    }
+    if pressure is not None:
+        named["pressure"] = pressure
+    arrays = {k: _real(k, x) for k, x in named.items()}
+    shaped = np.broadcast_arrays(*arrays.values())
+    cols = {
+        k: np.ascontiguousarray(a, dtype=np.float64).ravel()
+        for k, a in zip(arrays, shaped, strict=True)
+    }
+    return cols, shaped[0].shape
 
 
 def _angle(
