@@ -333,6 +333,8 @@ fn gradients<M: Kernel + TractionModel + ?Sized, const N: usize>(
         );
         f.fx[1] = a.fx[0];
         f.fy[1] = a.fy[0];
+        f.adhesion_limit[1] = a.adhesion_limit[0];
+        f.transition_limit[1] = a.transition_limit[0];
         if let (Some(m), Some(am)) = (f.mz.as_mut(), a.mz) {
             m[1] = am[0];
         }
@@ -463,32 +465,43 @@ impl AnyModel {
     /// derivatives of the laws' tyre with respect to `Fz` and `p` (dual numbers through
     /// [`RangeLaws::tire_data`](crate::types::range::RangeLaws::tire_data)) and of the
     /// equivalent slip angle with respect to `sx`, `alpha`, `gamma` and the contact
-    /// length. One-sided where the model's are (module documentation).
+    /// length. The conicity force `c Fz xi_a/L` is differentiated with the adhesion
+    /// limit's own dual-number derivatives. One-sided where the model's are (module
+    /// documentation).
     ///
     /// # Errors
     /// As [`RangeLaws::point`](crate::types::range::RangeLaws::point) and
-    /// [`derivatives`](Self::derivatives); [`DomainError::Undefined`] for laws with a
-    /// conicity (its force follows the adhesion limit, whose derivative the models do
-    /// not give).
+    /// [`derivatives`](Self::derivatives).
     pub fn range_derivatives(
         &self,
         laws: &crate::types::range::RangeLaws,
         op: &OperatingPoint,
     ) -> Result<(Traction, RangeJacobian), Error> {
         let name = self.name();
-        if laws.conicity != 0.0 {
-            return Err(Error::OutOfDomain {
-                model: name,
-                reason: DomainError::Undefined(
-                    "derivatives through the laws need conicity = 0 (its force follows the \
-                     adhesion limit, whose derivative is not available)",
-                ),
-            });
-        }
         let base = self.tire();
         let point = laws.point(base, op, name)?;
         let model = self.with_tire(point.tire);
-        let (t, d) = model.evaluate_with_derivatives(&point.op)?;
+        let t = model.evaluate(&point.op)?;
+        let f = gradients::<AnyModel, NA>(&model, &point.op, true)?;
+        // Fy gains c Fz a (a = xi_a / L): its gradient is c (a dFz + Fz da).
+        let c = point.conicity;
+        let mut fy = f.fy;
+        for (k, g) in fy.iter_mut().enumerate() {
+            *g += c * point.op.fz * f.adhesion_limit[k];
+        }
+        fy[2] += c * t.adhesion_limit;
+        let d = Derivatives {
+            inputs: InputJacobian {
+                fx: input_gradient(&f.fx),
+                fy: input_gradient(&fy),
+                mz: f.mz.as_ref().map(input_gradient),
+            },
+            params: ParamJacobian {
+                fx: param_gradient(&f.fx),
+                fy: param_gradient(&fy),
+                mz: f.mz.as_ref().map(param_gradient),
+            },
+        };
         // The laws' tyre against (Fz, p): dual numbers seeded in Fz (0) and p (1).
         let p0 = op.pressure.unwrap_or(laws.nominal_pressure);
         let dtire: [[f64; 2]; 9] = if op.fz > 0.0 {
@@ -563,13 +576,14 @@ mod range_tests {
 
     /// Every derivative through the laws equals a central difference of the evaluation
     /// through the laws, for every model, at loads and pressures off the reference, with
-    /// camber, ply steer and load-dependent friction and stiffness.
+    /// camber, ply steer, conicity and load-dependent friction and stiffness.
     #[test]
     fn range_derivatives_are_central_differences() {
         let mut laws = RangeLaws::fr70_14_si();
         laws.ply_steer = 0.003;
         laws.camber_thrust_factor = 1.7;
         laws.friction_pressure_slope = 0.2;
+        laws.conicity = 0.01;
         let base = TireParams::fr70_14_si();
         let p0 = laws.nominal_pressure;
         let points = [
@@ -629,8 +643,5 @@ mod range_tests {
                 }
             }
         }
-        laws.conicity = 0.01;
-        let model = AnyModel::new(ModelName::ALL[0], base);
-        assert!(model.range_derivatives(&laws, &points[0]).is_err());
     }
 }

@@ -268,7 +268,7 @@ def test_the_simulator_wheel_steps_the_fitted_tyre_with_its_laws_and_camber(fitt
 def test_derivatives_through_the_laws_are_central_differences(fitted) -> None:
     from dataclasses import replace
 
-    f = replace(fitted, laws=dict(fitted.laws, conicity=0.0))
+    f = replace(fitted, laws=dict(fitted.laws, conicity=0.01))
     x = {"sx": 0.04, "alpha": 0.03, "fz": 3200.0, "v": 10.0, "camber": 0.05, "pressure": 2.1e5}
     d = f.derivatives(**x)
     steps = {"sx": 1e-6, "alpha": 1e-6, "fz": 1e-2, "v": 1e-5, "camber": 1e-6, "pressure": 1.0}
@@ -282,6 +282,3 @@ def test_derivatives_through_the_laws_are_central_differences(fitted) -> None:
     grid = f.derivatives(sx=[0.0, 0.05], alpha_deg=2.0, fz=3000.0, v=10.0, camber_deg=1.0)
     assert grid["fy"]["camber"].shape == (2,)
     assert np.all(grid["fy"]["camber"] > 0)  # more lean, more thrust toward it
-    if fitted.laws["conicity"] != 0.0:
-        with pytest.raises(ValueError, match="conicity"):
-            fitted.derivatives(**x)

@@ -238,9 +238,8 @@ class RangeFit:
         ``camber`` [per rad] and ``pressure``, at the points of :meth:`evaluate` (the same
         inputs, broadcast): ``{"fx": {"sx": array, ..., "pressure": array}, ...}``. The
         core's ``AnyModel::range_derivatives``: the model's dual-number derivatives
-        chained with those of the laws and of the camber's equivalent slip angle. Raises
-        ``ValueError`` for laws with a conicity (its force follows the adhesion limit,
-        whose derivative is not available) and as :meth:`evaluate`."""
+        chained with those of the laws, of the camber's equivalent slip angle and of the
+        conicity force. Raises as :meth:`evaluate`."""
         cols, shape = _columns(sx, alpha, alpha_deg, fz, v, camber, camber_deg, pressure)
         out = _tiretrac.fit_range_derivatives(self.model, self.params, self.laws, cols)
         return {o: {i: np.asarray(x).reshape(shape) for i, x in d.items()} for o, d in out.items()}
