@@ -69,12 +69,14 @@ if [ -f crates/tiretrac-py/pyproject.toml ]; then
   # the scale-out example of tiretrac.fitting runs on a LocalCluster (about 1.5 s).
   # The documentation tools (as scripts/build-docs.sh pins them) also for pytest:
   # tests/test_api_reference.py builds the API reference and checks every public name.
-  "$venv/bin/python" -m pip install --quiet "maturin>=1.5,<2" "numpy>=1.21" "pytest>=7" matplotlib \
+  # ziglang: the linker of the manylinux2014 wheel (scripts/build-dist.sh).
+  "$venv/bin/python" -m pip install --quiet "maturin>=1.5,<2" "ziglang>=0.13" "numpy>=1.21" "pytest>=7" matplotlib \
     "pandas>=1.5,<4" "xarray>=2023.1" "dask[distributed]>=2023.1" \
     "mkdocs>=1.6,<2" "mkdocstrings[python]>=0.26,<2" "pymdown-extensions>=10,<11"
   # The distributions (abi3 wheel, sdist) into target/dist; the tests run the wheel a user
   # installs (uninstalled first: pip keeps an installed wheel of the same version).
   VENV="$venv" bash scripts/build-dist.sh
+  ls target/dist/*.whl | grep -q 'manylinux_2_17_' || { echo "the wheel is not manylinux2014"; exit 1; }
   "$venv/bin/python" -m pip uninstall --quiet --yes tiretrac
   "$venv/bin/python" -m pip install --quiet target/dist/tiretrac-*.whl
   # JAX (CPU) and PyTorch, optional for users, so that tiretrac.jax and tiretrac.torch
