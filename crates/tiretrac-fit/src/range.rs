@@ -16,7 +16,9 @@
 //!    laws at its load and pressure ([`RangeLaws::point`]). The Jacobian is taken by
 //!    central differences of that whole chain (laws, camber, model), in parallel over
 //!    the rows: the laws' clamps and the camber's slip shift make the chain piecewise,
-//!    and a difference quotient sees it as it is.
+//!    and a difference quotient sees it as it is. Each residual is scaled by its group's
+//!    range of the channel, so the cost is the groups' squared nRMSE summed over their
+//!    rows ([`RangeFitOptions::group_scaling`]).
 //! 3. **Report.** Metrics per group (a load x pressure x camber cluster, given by the
 //!    caller) and pooled over every row, standard errors and correlations from the
 //!    Gauss-Newton information matrix, parameters held for want of influence, parameters
@@ -155,6 +157,9 @@ pub struct RangeFitOptions {
     /// Fit the reference group alone first (default `true`); otherwise start from
     /// [`initial`](Self::initial).
     pub start_from_reference: bool,
+    /// Scale each residual by its group's range of the channel (default `true`), so the
+    /// fit minimises the groups' nRMSE; `false`: by the range over all rows.
+    pub group_scaling: bool,
 }
 
 impl RangeFitOptions {
@@ -174,6 +179,7 @@ impl RangeFitOptions {
             max_rows: 200_000,
             patience: 100,
             start_from_reference: true,
+            group_scaling: true,
         }
     }
 }
@@ -589,7 +595,13 @@ pub fn fit_range(data: &Dataset, options: &RangeFitOptions) -> Result<RangeFitRe
             .ok_or_else(|| FitError::InvalidOption("a group column of the wrong length".into()))?,
         None => vec![0; n_rows],
     };
-    let mut ids = group_of.clone();
+    // Rows in no group (`usize::MAX`: transition samples between held points) are fitted
+    // but have no metrics of their own.
+    let mut ids: Vec<usize> = group_of
+        .iter()
+        .copied()
+        .filter(|&g| g != usize::MAX)
+        .collect();
     ids.sort_unstable();
     ids.dedup();
     let members: Vec<Vec<usize>> = ids
@@ -675,12 +687,29 @@ pub fn fit_range(data: &Dataset, options: &RangeFitOptions) -> Result<RangeFitRe
     };
     let fitted: Vec<usize> = (0..n_rows).step_by(stride).collect();
     let fit_ops: Vec<OperatingPoint> = fitted.iter().map(|&i| ops[i]).collect();
+    // Each residual scaled by its group's range of the channel (the whole range for rows
+    // in no group, or a group whose channel is constant): the cost is then the sum of
+    // the groups' squared nRMSE times their rows, the figure the fit is judged by, and a
+    // light load's small forces weigh as much as a heavy load's.
+    let mut scale_of: Vec<Vec<f64>> = vec![ranges.clone(); n_rows];
+    if options.group_scaling {
+        for rows in &members {
+            let r = metrics(&channels, &measured, &measured, weights, rows);
+            for &i in rows {
+                for (c, m) in r.iter().enumerate() {
+                    if m.range > 0.0 {
+                        scale_of[i][c] = m.range;
+                    }
+                }
+            }
+        }
+    }
     let mut fit_measured = Vec::with_capacity(fitted.len() * nc);
     let mut factor = Vec::with_capacity(fitted.len() * nc);
     for &i in &fitted {
         for c in 0..nc {
             fit_measured.push(measured[i * nc + c]);
-            factor.push(weights[i].sqrt() / ranges[c]);
+            factor.push(weights[i].sqrt() / scale_of[i][c]);
         }
     }
     if fit_measured.len() <= free.len() {
@@ -984,6 +1013,11 @@ mod tests {
         assert!(
             (r.params.cornering_stiffness() / truth_tire.cornering_stiffness() - 1.0).abs() < 1e-3
         );
+        // Scaled by the whole range instead of each group's: the same truth.
+        let mut whole = o.clone();
+        whole.group_scaling = false;
+        let w = fit_range(&data, &whole).unwrap();
+        assert!((w.laws.camber_thrust_factor - 2.0).abs() < 1e-3, "{w:#?}");
         // Wrong inputs are refused.
         let mut bad = o.clone();
         bad.camber = Some(vec![0.0; 3]);

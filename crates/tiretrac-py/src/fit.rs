@@ -658,6 +658,9 @@ fn range_options(model: &str, o: &Bound<'_, PyDict>) -> PyResult<RangeFitOptions
     if let Some(x) = get("start_from_reference")? {
         f.start_from_reference = x.extract()?;
     }
+    if let Some(x) = get("group_scaling")? {
+        f.group_scaling = x.extract()?;
+    }
     Ok(f)
 }
 

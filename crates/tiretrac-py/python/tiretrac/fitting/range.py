@@ -428,6 +428,7 @@ def fit_operating_range(
     radius: float | None = None,
     max_rows: int = 200_000,
     relative_gap: float = 0.05,
+    group_scaling: bool = True,
 ) -> RangeFit:
     """Fit ``model`` over the operating range of ``data``: one tyre (at the reference
     condition) and one set of operating-range laws for every row, all loads, pressures
@@ -445,6 +446,8 @@ def fit_operating_range(
       ``nominal_pressure``: the middle pressure level); ``radius``: the tyre's unloaded
       radius (length unit of ``data.units``; default from the contact length).
     - ``max_rows``: rows the optimiser uses at most (an even subsample; 0: all).
+    - ``group_scaling``: scale each residual by its group's range of the channel (default),
+      so that the fit minimises the groups' nRMSE; ``False``: by the range over all rows.
 
     Raises :class:`FitError` (unknown model or parameter, too little data, more than 15
     free parameters) or the core's errors."""
@@ -491,6 +494,7 @@ def fit_operating_range(
         "pressure": data.pressure,
         "groups": groups,
         "max_rows": int(max_rows),
+        "group_scaling": bool(group_scaling),
     }
     cols = data.arrays()
     cols.pop("camber", None)
