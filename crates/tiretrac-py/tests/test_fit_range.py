@@ -210,8 +210,9 @@ def test_the_command_line_fits_the_operating_range(tmp_path: Path) -> None:
     assert fitting.RangeFit.load(saved).laws == obj["laws"]
     text = run(*args).stdout
     assert "mean over the groups" in text and "levels of the data" in text
-    bad = run(*args, "--group-by", "load", check=False)
-    assert bad.returncode != 0 and "does not apply to --operating-range" in bad.stderr
+    for extra in (("--group-by", "load"), ("--kfold", "5"), ("--starts", "2")):
+        bad = run(*args, *extra, check=False)
+        assert bad.returncode != 0 and f"{extra[0]} does not apply" in bad.stderr
     bad = run("fit", "--model", "hsri_nbs_3", "--data", str(csv), "--save", str(saved), check=False)
     assert bad.returncode != 0 and "--save" in bad.stderr
 

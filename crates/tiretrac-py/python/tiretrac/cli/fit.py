@@ -403,13 +403,16 @@ def _run_operating_range(
     out: IO[str],
 ) -> int:
     """``tiretrac fit --operating-range``: one tyre and its laws on every row."""
-    for flag, value in (
-        ("--group-by", args.group_by),
-        ("--bounds", args.bounds),
-        ("--scales", args.scales),
-        ("--plot", args.plot),
+    for flag, given in (
+        ("--group-by", args.group_by is not None),
+        ("--bounds", args.bounds is not None),
+        ("--scales", args.scales is not None),
+        ("--plot", args.plot is not None),
+        ("--kfold", args.kfold != DEFAULT_KFOLD),
+        ("--starts", args.starts != 6),
+        ("--over-the-road", args.over_the_road is not None),
     ):
-        if value is not None:
+        if given:
             raise FitError(f"{flag} does not apply to --operating-range")
     channels = [c.strip() for c in args.channels.split(",") if c.strip()]
     free = None if args.free is None else [x.strip() for x in args.free.split(",") if x.strip()]
