@@ -506,18 +506,7 @@ impl AnyModel {
         let p0 = op.pressure.unwrap_or(laws.nominal_pressure);
         let dtire: [[f64; 2]; 9] = if op.fz > 0.0 {
             let cst = |x: f64| Dual::<2>::seeded(x, None);
-            let b = base.data();
-            let dual_base = TireData {
-                contact_length: cst(b.contact_length),
-                carcass_stiffness_x: cst(b.carcass_stiffness_x),
-                carcass_stiffness_y: cst(b.carcass_stiffness_y),
-                braking_stiffness: cst(b.braking_stiffness),
-                cornering_stiffness: cst(b.cornering_stiffness),
-                static_friction: cst(b.static_friction),
-                speed_sensitivity: cst(b.speed_sensitivity),
-                sliding_friction_x: cst(b.sliding_friction_x),
-                sliding_friction_y: cst(b.sliding_friction_y),
-            };
+            let dual_base = dual_tire::<2>(base.data(), None);
             let dual_laws = crate::types::range::RangeLaws::from_array(laws.to_array().map(cst));
             let at = dual_laws.tire_data(
                 &dual_base,
