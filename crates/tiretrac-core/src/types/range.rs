@@ -11,9 +11,10 @@
 //! * [`RangeLaws`], laws with 14 parameters, each with a unit and a meaning
 //!   ([`RangeLaws::PARAMETERS`]): the contact length from the tyre's deflection, the
 //!   traction stiffnesses from the tread (brush theory) in series with a load-independent
-//!   part, the friction coefficients from the mean contact pressure, the carcass rates
-//!   from the inflation pressure, the ply-steer and conicity offsets, and camber as its
-//!   equivalent slip angle ([`RangeLaws::point`]);
+//!   part that the pressure stiffens, the friction coefficients from the mean contact
+//!   pressure (and a first-order pressure term), the carcass rates from the inflation
+//!   pressure, the ply-steer and conicity offsets, and camber as its equivalent slip
+//!   angle ([`RangeLaws::point`]);
 //! * [`LoadScaling`], a power law `X(Fz) = X0 (Fz / Fz0)^n` for `L`, `Cs`, `Calpha`;
 //! * [`LoadTable`], piecewise-linear interpolation in `Fz` of measured `L`, `Cs`, `Calpha`.
 //!
@@ -245,7 +246,8 @@ impl RangeLaws<f64> {
 
     /// The laws that leave the tyre as it is at its reference condition for every
     /// `(Fz, p)` except through the contact length: every share 1 for the stiffnesses,
-    /// 0 for friction and the carcass, no offsets, the thin-disc camber thrust. A starting point for a fit.
+    /// 0 for friction and the carcass, no offsets, the thin-disc camber thrust. A starting
+    /// point for a fit.
     ///
     /// # Errors
     /// As [`RangeLaws::new`].
