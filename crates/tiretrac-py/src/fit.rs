@@ -890,6 +890,15 @@ pub fn fit_range_derivatives<'py>(
     Ok(out)
 }
 
+/// The operating-range laws of the dict ``laws`` (every one of the 14 parameters),
+/// validated by the core (``RangeLaws::new``: each within its range, the reference
+/// deflection below the radius), as a dict. Raises ``FitError`` for a missing key and
+/// the core's ``ParameterError`` for a value out of range.
+#[pyfunction]
+pub fn range_laws<'py>(py: Python<'py>, laws: &Bound<'py, PyDict>) -> PyResult<Bound<'py, PyDict>> {
+    laws_dict(py, &laws_from(laws)?)
+}
+
 /// Add the functions and the exception to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("FitError", m.py().get_type::<PyFitError>())?;
@@ -906,5 +915,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit_range_run, m)?)?;
     m.add_function(wrap_pyfunction!(fit_range_evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(fit_range_derivatives, m)?)?;
+    m.add_function(wrap_pyfunction!(range_laws, m)?)?;
     Ok(())
 }

@@ -284,3 +284,29 @@ def test_derivatives_through_the_laws_are_central_differences(fitted) -> None:
     grid = f.derivatives(sx=[0.0, 0.05], alpha_deg=2.0, fz=3000.0, v=10.0, camber_deg=1.0)
     assert grid["fy"]["camber"].shape == (2,)
     assert np.all(grid["fy"]["camber"] > 0)  # more lean, more thrust toward it
+
+
+@pytest.mark.parametrize("suffix", [".toml", ".json"])
+def test_a_tyre_file_carries_the_laws_exactly(fitted, tmp_path: Path, suffix: str) -> None:
+    from tiretrac.units import load_laws
+
+    path = fitted.save_tire(tmp_path / f"tyre{suffix}")
+    assert tt.load_tire(path) == fitted.params  # the tyre at the reference condition
+    assert load_laws(path) == fitted.laws
+    assert tt.TireParams.from_file(path) == fitted.params
+    # The command line's --tire reads it.
+    done = run("table", "--tire", str(path), "--model", "sakai")
+    assert done.returncode == 0
+    plain = tt.save_tire(fitted.params, tmp_path / f"plain{suffix}")
+    assert load_laws(plain) is None
+    # A laws table out of range is refused with the file and key named.
+    text = path.read_text()
+    bad = tmp_path / f"bad{suffix}"
+    key = '"camber_thrust_factor": ' if suffix == ".json" else "camber_thrust_factor = "
+    i = text.index(key) + len(key)
+    j = min(k for k in (text.find(",", i), text.find("\n", i)) if k >= 0)
+    bad.write_text(text[:i] + "99.0" + text[j:])
+    with pytest.raises(ValueError, match="laws"):
+        tt.load_tire(bad)
+    with pytest.raises(ValueError, match="camber_thrust_factor"):
+        load_laws(bad)

@@ -774,6 +774,11 @@ def fit_range_run(model: str, data: dict[str, Any], options: dict[str, Any]) -> 
     ``groups``, ``max_rows``, ``patience``, ``start_from_reference``; GIL released); the
     public interface is :func:`tiretrac.fitting.fit_operating_range`."""
 
+def range_laws(laws: dict[str, float]) -> dict[str, float]:
+    """The operating-range laws ``laws`` (all 14 parameters) validated by the core; raises
+    ``FitError`` for a missing key and ``ParameterError`` for a value out of range. The
+    public interface is :func:`tiretrac.units.load_laws` and the tyre files."""
+
 def fit_range_derivatives(
     model: str, tire: TireParams, laws: dict[str, float], data: dict[str, Any]
 ) -> dict[str, dict[str, np.ndarray]]:

@@ -41,6 +41,7 @@ __all__ = [
     "REPORT_V_FT_S",
     "UnitSystem",
     "check_plausible",
+    "load_laws",
     "load_tire",
     "save_tire",
     "tire_file_keys",
@@ -278,6 +279,9 @@ def load_tire(
                 f"{given.value} units were asked for"
             )
     system = declared or given or UnitSystem.REPORT
+    laws = data.pop("laws", None)
+    if laws is not None:
+        _checked_laws(name, laws)
     for meta in _METADATA:
         if meta in data and not isinstance(data.pop(meta), str):
             raise ValueError(f"tire file {name}: key {meta!r} must be a string")
@@ -312,6 +316,34 @@ def load_tire(
 _METADATA = ("model", "comment")
 
 
+def _checked_laws(name: str, laws: object) -> dict[str, float]:
+    """The ``laws`` table of tyre file ``name``, validated by the core."""
+    if not isinstance(laws, dict):
+        raise ValueError(f"tire file {name}: key 'laws' must be a table of the 14 law parameters")
+    for key, value in laws.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError(f"tire file {name}: laws key {key!r} must be a number, not {value!r}")
+    try:
+        return dict(_tiretrac.range_laws({k: float(v) for k, v in laws.items()}))
+    except ValueError as e:
+        raise ValueError(f"tire file {name}: key 'laws': {e}") from None
+
+
+def load_laws(path: str | os.PathLike[str]) -> dict[str, float] | None:
+    """The operating-range laws of tyre file ``path`` (its ``laws`` table, written by
+    :func:`save_tire` with ``laws=`` or ``RangeFit.save_tire``), validated, or ``None``
+    when the file has none. With :func:`load_tire`'s tyre (the one at the laws'
+    reference condition) they give the tyre at any load, pressure and camber, e.g.
+    ``sim.Wheel(tt.model(name, tire), laws=laws)``. Raises as :func:`load_tire`."""
+    name = str(path)
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as e:
+        raise OSError(f"tire file {name}: cannot read it: {e.strerror or e}") from None
+    laws = _read_table(name, raw).get("laws")
+    return None if laws is None else _checked_laws(name, laws)
+
+
 def tire_file_keys(path: str | os.PathLike[str]) -> list[str]:
     """The keys a tyre file sets (``units``, parameters, metadata), in file order.
     Raises ``OSError`` or ``ValueError`` as :func:`load_tire`."""
@@ -338,16 +370,20 @@ def save_tire(
     *,
     model: str | None = None,
     comment: str | None = None,
+    laws: dict[str, float] | None = None,
 ) -> Path:
     """Write ``tire`` to the tyre file ``path`` (TOML by ``.toml``, else JSON) that
     :func:`load_tire`, ``TireParams.from_file`` and every command's ``--tire`` read:
     ``units`` (default: :meth:`UnitSystem.of` the tyre) first, every parameter with its
     value written by ``repr`` (the shortest text that reads back to the same float, so
     the round trip is exact; ``inf`` for a rigid carcass, ``"inf"`` in JSON), and
-    optionally ``model`` and ``comment`` (strings that describe the file). The tyre must
-    be plausible in ``units`` (:func:`check_plausible`). Returns the path."""
+    optionally ``model`` and ``comment`` (strings that describe the file) and ``laws``
+    (the 14 operating-range law parameters, validated, as a ``laws`` table; ``tire`` is
+    then the tyre at their reference condition; :func:`load_laws` reads them). The tyre
+    must be plausible in ``units`` (:func:`check_plausible`). Returns the path."""
     system = UnitSystem.of(tire) if units is None else UnitSystem.parse(units)
     check_plausible(tire, system)
+    table = None if laws is None else _checked_laws(str(path), dict(laws))
     target = Path(path)
     meta = {k: v for k, v in (("model", model), ("comment", comment)) if v is not None}
     values = tire.to_dict()
@@ -357,10 +393,14 @@ def save_tire(
         lines += [
             f"{k} = {_toml_value(v)}  # {_unit_of(k, system)}" for k, v in values.items()
         ]
+        if table is not None:
+            lines += ["", "[laws]"] + [f"{k} = {_toml_value(v)}" for k, v in table.items()]
         text = "\n".join(lines) + "\n"
     else:
         doc: dict[str, object] = {"units": system.value, **meta}
         doc.update({k: ("inf" if math.isinf(v) else v) for k, v in values.items()})
+        if table is not None:
+            doc["laws"] = table
         text = json.dumps(doc, indent=2) + "\n"
     target.write_text(text, encoding="utf-8")
     return target

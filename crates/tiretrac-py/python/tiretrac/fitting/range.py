@@ -271,6 +271,20 @@ class RangeFit:
             "termination": self.termination,
         }
 
+    def save_tire(self, path: str | os.PathLike[str], *, comment: str | None = None) -> Path:
+        """Write the fitted tyre as a tyre file (TOML by ``.toml``, else JSON;
+        :func:`tiretrac.units.save_tire`): the tyre at the reference condition, which
+        ``--tire``, ``TireParams.from_file`` and :func:`tiretrac.load_tire` read, the
+        model's name and the ``laws`` table, which :func:`tiretrac.units.load_laws` reads
+        back exactly. Returns the path."""
+        from ..units import save_tire
+
+        if comment is None:
+            comment = f"{self.model} fitted over its operating range by tiretrac"
+        return save_tire(
+            self.params, path, self.units, model=self.model, comment=comment, laws=self.laws
+        )
+
     def save(self, path: str | os.PathLike[str]) -> Path:
         """Write :meth:`to_dict` as JSON to ``path``; :meth:`load` reads it back (the
         tyre and laws exactly: JSON floats round-trip). Returns the path."""
