@@ -15,8 +15,8 @@
 //!   region fields, in closed form for every pressure that is a polynomial on its
 //!   pieces (uniform, parabolic, trapezoid, tables of any length: the fields are
 //!   polynomials in `xi` times the pressure, and the pressure's integrals are exact sums
-//!   over its linear pieces, kept as running sums in a table), and by five-point
-//!   Gauss-Legendre quadrature on sub-intervals bisected until the error estimate is
+//!   over its linear pieces, kept as running sums in a table), and by adaptive
+//!   Gauss-Kronrod quadrature on sub-intervals bisected until the error estimate is
 //!   below [`QUADRATURE_TOLERANCE`] for the power law (and as the reference of the
 //!   tests, [`ContactPatchModel::quadrature_traction`]);
 //! - the five models are presets ([`ContactPatchModel::preset`]); with their own
@@ -66,13 +66,14 @@ use crate::contact::regions::{
 };
 use crate::models::model::{ClosedForm, TractionModel};
 use crate::models::ModelName;
+use crate::num::quadrature::integrate_components;
 use crate::types::error::{DomainError, Error};
 use crate::types::operating::OperatingPoint;
 use crate::types::params::TireParams;
 use crate::types::patch::{PatchPoint, Region};
 use crate::types::slip::Slip;
 use crate::types::traction::{Traction, TractionMode};
-use numerics::{first_crossing, integrate};
+use numerics::{first_crossing, region_tolerance};
 
 /// A traction model composed of [`Composition`] and a [`PressureDistribution`], evaluated
 /// by root finding and quadrature. See the [module documentation](self).
@@ -478,7 +479,7 @@ impl ContactPatchModel {
     ) -> Result<[f64; 3], Error> {
         let l = c.l;
         let breaks = self.pressure.breakpoints();
-        let scale = [op.fz / l, op.fz / l, op.fz];
+        let tolerance = region_tolerance([op.fz / l, op.fz / l, op.fz]);
         let not_converged = |_| Error::OutOfDomain {
             model: self.name(),
             reason: DomainError::Undefined(
@@ -493,7 +494,8 @@ impl ContactPatchModel {
                 let p = c.field(region, xi);
                 [p.qx, p.qy, p.moment_density(xi, l)]
             };
-            let part = integrate(&integrand, lo, hi, &breaks, scale).map_err(not_converged)?;
+            let part = integrate_components(&integrand, lo, hi, &breaks, &tolerance)
+                .map_err(not_converged)?;
             for (acc, x) in sum.iter_mut().zip(part) {
                 *acc += x;
             }
