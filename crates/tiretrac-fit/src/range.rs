@@ -147,7 +147,8 @@ pub struct RangeFitOptions {
     /// Inflation pressure of each row of the columns; `None`: the nominal one.
     pub pressure: Option<Vec<f64>>,
     /// Group (load x pressure x camber cluster) of each row of the columns, for the
-    /// metrics per group and the reference start; `None`: one group.
+    /// metrics per group, the residual scale and the reference start; `usize::MAX`: in
+    /// no group (fitted, without metrics of its own); `None`: one group.
     pub groups: Option<Vec<usize>>,
     /// Rows used by the optimiser at most (an even subsample of the rows; default
     /// 200 000; 0: all). The metrics use every row.
@@ -300,7 +301,8 @@ fn range_points(
 /// and the laws `laws`, row-major (point by channel), computed in parallel.
 ///
 /// # Errors
-/// The first point's error (model domain, laws), [`FitError::ChannelNotDefined`].
+/// The first point's error (model domain, laws), [`FitError::ChannelNotDefined`],
+/// [`FitError::ColumnLength`] when `out` is not `ops.len() * channels.len()` long.
 pub fn evaluate_range(
     model: ModelName,
     tire: &TireParams,
@@ -310,6 +312,13 @@ pub fn evaluate_range(
     out: &mut [f64],
 ) -> Result<(), FitError> {
     let nc = channels.len();
+    if out.len() != ops.len() * nc {
+        return Err(FitError::ColumnLength {
+            column: "out",
+            len: out.len(),
+            expected: ops.len() * nc,
+        });
+    }
     if nc == 0 {
         return Ok(());
     }
@@ -561,6 +570,19 @@ pub fn fit_range(data: &Dataset, options: &RangeFitOptions) -> Result<RangeFitRe
             return Err(FitError::MissingChannel(c.name()));
         }
     }
+    let known = |p: &RangeParam| match p {
+        RangeParam::Law(k) => *k < RangeLaws::PARAMETERS.len(),
+        RangeParam::Tire(_) => true,
+    };
+    if let Some(p) = options
+        .free
+        .iter()
+        .flatten()
+        .chain(&options.fixed)
+        .find(|p| !known(p))
+    {
+        return Err(FitError::UnknownParameter(format!("{p:?}")));
+    }
     let ops = range_points(data, options)?;
     let n_rows = ops.len();
     let nc = channels.len();
@@ -604,6 +626,11 @@ pub fn fit_range(data: &Dataset, options: &RangeFitOptions) -> Result<RangeFitRe
         .collect();
     ids.sort_unstable();
     ids.dedup();
+    if ids.is_empty() {
+        return Err(FitError::InvalidOption(
+            "no row is in a group (every group id is usize::MAX)".to_string(),
+        ));
+    }
     let members: Vec<Vec<usize>> = ids
         .iter()
         .map(|g| (0..n_rows).filter(|&i| group_of[i] == *g).collect())
@@ -1022,6 +1049,26 @@ mod tests {
         let mut bad = o.clone();
         bad.camber = Some(vec![0.0; 3]);
         assert!(fit_range(&data, &bad).is_err());
+        let mut bad = o.clone();
+        bad.groups = Some(vec![usize::MAX; data.len()]);
+        assert!(matches!(
+            fit_range(&data, &bad),
+            Err(FitError::InvalidOption(_))
+        ));
+        let mut bad = o.clone();
+        bad.groups = Some(vec![0; 2]);
+        assert!(fit_range(&data, &bad).is_err());
+        let mut short = [0.0; 3];
+        let ch = [Channel::Fx, Channel::Fy];
+        let laws = RangeLaws::fr70_14_si();
+        let e = evaluate_range(model, &truth_tire, &laws, &data.ops()[..2], &ch, &mut short);
+        assert!(matches!(e, Err(FitError::ColumnLength { .. })));
+        let mut bad = o.clone();
+        bad.free = Some(vec![RangeParam::Law(99)]);
+        assert!(matches!(
+            fit_range(&data, &bad),
+            Err(FitError::UnknownParameter(_))
+        ));
         let mut bad = o.clone();
         bad.free = Some(
             RangeLaws::PARAMETERS
