@@ -1,8 +1,7 @@
 //! One tyre over its operating range, fitted on every row of a test programme: the tyre
-//! at its reference condition and the operating-range laws
-//! ([`RangeLaws`](tiretrac_core::types::range::RangeLaws), with camber as its equivalent
-//! slip angle) as one parameter set, fitted over all loads, pressures and cambers at
-//! once.
+//! at its reference condition and the operating-range laws ([`RangeLaws`], with camber
+//! as its equivalent slip angle) as one parameter set, fitted over all loads, pressures
+//! and cambers at once.
 //!
 //! How ([`fit_range`]):
 //!
