@@ -40,6 +40,9 @@ COLUMN_KEYS = (
 #: Held variables whose levels :meth:`FitData.levels` finds and :meth:`FitData.groups`
 #: groups by.
 LEVEL_KEYS = ("load", "pressure", "camber")
+#: A combination of levels with fewer than this share of the rows of the largest is
+#: transition samples between held points, not a held point of its own.
+TRANSITION_SHARE = 0.02
 #: Default minimum separation of two levels: a fraction of the largest load or pressure
 #: (rigs hold them within a few percent, and steps between levels are larger), and an
 #: absolute camber step [rad] (0.5 deg: camber levels are whole degrees apart).
@@ -217,16 +220,12 @@ class FitData:
                     f"group_by must be 'load', 'pressure', 'camber' (or a tuple of them), "
                     f"'column' or an array of labels, not {by!r}"
                 )
-            levels = [
-                self.levels(k, relative_gap if k == "load" else None) for k in keys
-            ]
-            combos: dict[tuple[int, ...], list[int]] = {}
-            for i, combo in enumerate(zip(*(lv.ids.tolist() for lv in levels))):
-                combos.setdefault(combo, []).append(i)
+            by_key, combos = self.level_combinations(keys, relative_gap)
+            levels = [by_key[k] for k in keys]
             out = []
             largest = max((len(rows) for rows in combos.values()), default=0)
-            for combo in sorted(combos):
-                if len(keys) > 1 and len(combos[combo]) < 0.02 * largest:
+            for combo in combos:
+                if len(keys) > 1 and len(combos[combo]) < TRANSITION_SHARE * largest:
                     continue  # transition samples between held points
                 label = tuple(lv.labels[k] for lv, k in zip(levels, combo))
                 out.append((label[0] if len(keys) == 1 else label, self.subset(combos[combo])))
@@ -247,6 +246,20 @@ class FitData:
         for label in _unique(labels):
             out.append((label, self.subset(labels == label)))
         return out
+
+    def level_combinations(
+        self, keys: tuple[str, ...] | list[str], relative_gap: float = 0.05
+    ) -> tuple[dict[str, Levels], dict[tuple[int, ...], list[int]]]:
+        """The levels of each held variable of ``keys`` (:meth:`levels`; ``relative_gap``
+        the load's separation) and the rows of each combination of their level ids, in
+        sorted order. A combination with fewer than :data:`TRANSITION_SHARE` of the rows
+        of the largest is transition samples between held points (its load, pressure and
+        camber levels come from different points)."""
+        levels = {k: self.levels(k, relative_gap if k == "load" else None) for k in keys}
+        combos: dict[tuple[int, ...], list[int]] = {}
+        for i, combo in enumerate(zip(*(levels[k].ids.tolist() for k in keys), strict=True)):
+            combos.setdefault(combo, []).append(i)
+        return levels, {c: combos[c] for c in sorted(combos)}
 
     def arrays(self) -> dict[str, np.ndarray]:
         """The report-frame columns as the Rust fit takes them."""

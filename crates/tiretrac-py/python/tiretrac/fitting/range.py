@@ -27,7 +27,7 @@ import numpy.typing as npt
 from .. import _tiretrac
 from .._tiretrac import FitError, TireParams
 from ..units import UnitSystem
-from .data import LEVEL_KEYS, FitData, checked
+from .data import LEVEL_KEYS, TRANSITION_SHARE, FitData, checked
 
 __all__ = ["LAW_PARAMETERS", "RangeFit", "default_laws", "fit_operating_range"]
 
@@ -102,14 +102,12 @@ def _level_groups(data: FitData, relative_gap: float) -> tuple[np.ndarray, dict[
     """Group id per row (-1: transition samples, a combination with under 2 % of the
     rows of the largest) and the levels found."""
     keys = [k for k in LEVEL_KEYS if k == "load" or getattr(data, k) is not None]
-    levels = {k: data.levels(k, relative_gap if k == "load" else None) for k in keys}
-    combos = list(zip(*(levels[k].ids.tolist() for k in keys), strict=True))
-    counts: dict[tuple[int, ...], int] = {}
-    for c in combos:
-        counts[c] = counts.get(c, 0) + 1
-    largest = max(counts.values(), default=0)
-    ids = {c: i for i, c in enumerate(sorted(c for c, n in counts.items() if n >= 0.02 * largest))}
-    groups = np.array([ids.get(c, -1) for c in combos], dtype=np.int64)
+    levels, combos = data.level_combinations(keys, relative_gap)
+    largest = max((len(rows) for rows in combos.values()), default=0)
+    groups = np.full(len(data), -1, dtype=np.int64)
+    held = (rows for rows in combos.values() if len(rows) >= TRANSITION_SHARE * largest)
+    for i, rows in enumerate(held):
+        groups[rows] = i
     return groups, levels
 
 
