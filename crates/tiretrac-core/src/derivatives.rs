@@ -69,6 +69,7 @@ use crate::types::error::{DomainError, Error};
 use crate::types::operating::OperatingPoint;
 pub use crate::types::params::Param;
 use crate::types::params::TireData;
+use crate::types::range::EquivalentSlipSlopes;
 use crate::types::slip::Slip;
 use crate::types::traction::Traction;
 
@@ -521,14 +522,16 @@ impl AnyModel {
         // c = k_g L / (6 R).
         let l = point.tire.contact_length();
         let c = laws.camber_slip(l);
-        let (sg, cg) = libm::sincos(op.camber);
-        let ta = libm::tan(point.op.alpha);
-        let t0 = libm::tan(op.alpha + laws.ply_steer);
-        let w = 1.0 / (1.0 + ta * ta);
-        let da_dalpha = (1.0 + t0 * t0) * w;
-        let da_dsx = sg * c * w;
-        let da_dgamma = -(1.0 - op.sx) * cg * c * w;
-        let da_dl = -(1.0 - op.sx) * sg * (c / l) * w;
+        let slopes = EquivalentSlipSlopes::at(
+            op.alpha + laws.ply_steer,
+            op.sx,
+            op.camber,
+            c,
+            point.op.alpha,
+        );
+        let (da_dalpha, da_dsx, da_dgamma) = (slopes.alpha, slopes.sx, slopes.gamma);
+        // c is proportional to L.
+        let da_dl = slopes.camber_slip * (c / l);
         let dl = dtire[Param::ContactLength.index()];
         let chain = |g: InputGradient, pg: ParamGradient| {
             let through = |k: usize| {

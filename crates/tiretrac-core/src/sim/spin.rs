@@ -57,6 +57,7 @@ use crate::sim::wheel::{
 };
 use crate::types::error::{DomainError, Error};
 use crate::types::operating::{OperatingPoint, MAX_MAGNITUDE};
+use crate::types::range::EquivalentSlipSlopes;
 use crate::types::traction::Traction;
 
 /// The derivatives of one output of a wheel step with respect to its inputs.
@@ -417,17 +418,22 @@ fn wheel_force_gradients<M: TractionModel>(
         } else {
             1.0 / (1.0 + slip.sy * slip.sy)
         };
-        // With the camber's equivalent slip, tan(alpha) = tan(a0) - (1 - s sx) sin(s g) c
-        // with a0 = atan(s sy) + ply steer: d alpha/d sy gains (1 + tan^2 a0)/(1 + tan^2
-        // alpha), and alpha depends on sx by sin(s g) c / (1 + tan^2 alpha) (frame
-        // factors s s = 1 as for the slips).
+        // With the camber's equivalent slip angle of a0 = atan(s sy) + ply steer, op.sx =
+        // s sx and camber s g: d alpha/d sy gains its d/d a0, and alpha depends on sx
+        // (frame factors s s = 1 as for the slips).
         let mut dalpha_dsx = 0.0;
         if offsets.camber != 0.0 && offsets.camber_slip != 0.0 && !clamped.alpha {
-            let t0 = libm::tan(libm::atan(s * slip.sy) + offsets.ply_steer);
-            let te = libm::tan(op.alpha);
-            dalpha *= (1.0 + t0 * t0) / (1.0 + te * te);
+            let a0 = libm::atan(s * slip.sy) + offsets.ply_steer;
+            let slopes = EquivalentSlipSlopes::at(
+                a0,
+                op.sx,
+                s * offsets.camber,
+                offsets.camber_slip,
+                op.alpha,
+            );
+            dalpha *= slopes.alpha;
             if !cx {
-                dalpha_dsx = libm::sin(s * offsets.camber) * offsets.camber_slip / (1.0 + te * te);
+                dalpha_dsx = slopes.sx;
             }
         }
         let dsx = if cx { 0.0 } else { 1.0 };

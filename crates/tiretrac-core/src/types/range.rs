@@ -378,6 +378,39 @@ pub fn camber_equivalent_slip_angle(alpha: f64, sx: f64, gamma: f64, camber_slip
     libm::atan(libm::tan(alpha) - (1.0 - sx) * libm::sin(gamma) * camber_slip)
 }
 
+/// The partial derivatives of [`camber_equivalent_slip_angle`] `(alpha, sx, gamma, c)`
+/// at a point whose equivalent slip angle is `alpha_eq`: with `w = 1 / (1 + tan^2
+/// alpha_eq)`, `d/dalpha = (1 + tan^2 alpha) w`, `d/dsx = sin(gamma) c w`,
+/// `d/dgamma = -(1 - sx) cos(gamma) c w`, `d/dc = -(1 - sx) sin(gamma) w`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EquivalentSlipSlopes {
+    /// `d alpha_eq / d alpha` [-].
+    pub alpha: f64,
+    /// `d alpha_eq / d sx` \[rad\].
+    pub sx: f64,
+    /// `d alpha_eq / d gamma` [-].
+    pub gamma: f64,
+    /// `d alpha_eq / d c` \[rad\].
+    pub camber_slip: f64,
+}
+
+impl EquivalentSlipSlopes {
+    /// The slopes at `(alpha, sx, gamma, camber_slip)`, `alpha_eq` the equivalent slip
+    /// angle there.
+    #[must_use]
+    pub fn at(alpha: f64, sx: f64, gamma: f64, camber_slip: f64, alpha_eq: f64) -> Self {
+        let (t0, te) = (libm::tan(alpha), libm::tan(alpha_eq));
+        let w = 1.0 / (1.0 + te * te);
+        let (sg, cg) = libm::sincos(gamma);
+        Self {
+            alpha: (1.0 + t0 * t0) * w,
+            sx: sg * camber_slip * w,
+            gamma: -(1.0 - sx) * cg * camber_slip * w,
+            camber_slip: -(1.0 - sx) * sg * w,
+        }
+    }
+}
+
 impl RangeLaws<f64> {
     /// `c = k_g L / (6 R)` [-]: the equivalent lateral slip per unit `sin(gamma)` of a
     /// tyre whose contact length is `contact_length` (in the unit of the radius)
@@ -1163,6 +1196,31 @@ mod tests {
 #[cfg(test)]
 mod point_tests {
     use super::*;
+
+    /// The slopes of the equivalent slip angle equal central differences of it.
+    #[test]
+    fn equivalent_slip_slopes_are_central_differences() {
+        for (alpha, sx, gamma, c) in [
+            (0.05, 0.1, 0.04, 0.02),
+            (-0.2, -0.3, -0.07, 0.05),
+            (0.0, 0.0, 0.0, 0.01),
+        ] {
+            let f = |x: [f64; 4]| camber_equivalent_slip_angle(x[0], x[1], x[2], x[3]);
+            let x = [alpha, sx, gamma, c];
+            let s = EquivalentSlipSlopes::at(alpha, sx, gamma, c, f(x));
+            for (k, exact) in [s.alpha, s.sx, s.gamma, s.camber_slip]
+                .into_iter()
+                .enumerate()
+            {
+                let h = 1e-6;
+                let (mut hi, mut lo) = (x, x);
+                hi[k] += h;
+                lo[k] -= h;
+                let fd = (f(hi) - f(lo)) / (2.0 * h);
+                assert!((fd - exact).abs() < 1e-8, "{x:?} {k}: {exact} {fd}");
+            }
+        }
+    }
     use crate::models::{AnyModel, ModelName};
     use crate::TractionModel;
 
