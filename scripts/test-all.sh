@@ -35,6 +35,13 @@ step "crates: cargo publish --dry-run of the publishable crates (tiretrac-core, 
 # sources on their own; `--workspace` lets tiretrac-fit resolve the unpublished
 # tiretrac-core from the packaged one. --allow-dirty: the check is about packaging, not
 # about the working tree's state.
+# Cargo extracts the packaged crates into $CARGO_HOME/registry/src/<hash of the temporary
+# registry's path>/<name>-<version> and reuses a directory that is already there: a
+# previous run from the same path, on another commit with the same version, would be
+# built instead of this tree (seen: sources from before a refactor failing to compile).
+# Remove those extractions first; crates.io's own (`index.crates.io-*`) are left alone.
+rm -rf "${CARGO_HOME:-$HOME/.cargo}"/registry/src/-*/tiretrac-core-* \
+       "${CARGO_HOME:-$HOME/.cargo}"/registry/src/-*/tiretrac-fit-*
 cargo publish --dry-run --workspace --allow-dirty --quiet
 
 step "simulator examples (release): quarter car stops for every model at 1000 and 3000 N m (20 ms steps within 3 % of 1 ms), drives off at 300 N m without an Fx sign change, single-track step steer"
