@@ -1,0 +1,89 @@
+"""Quality of the operating-range fit on a published Magic Formula 6.1 tyre, in the
+figures a fit to a whole test programme is judged by: per load x pressure x camber
+group, the nRMSE (RMSE over the group's measured range) of ``Fy`` on the cornering sweep
+and of ``Fx`` and ``Fy`` on the drive/brake sweeps, averaged over the groups; then fitted
+at two pressures (two cambers) and evaluated on the third.
+
+Data: ``crates/tiretrac-py/tests/mf61.py``, the MFeval sample MF 6.1 tyre (255/55 R20
+size, 6752 N, 260 kPa) swept at 4 loads x 3 pressures x 3 cambers (0, 2, 4 deg): a
+cornering sweep of ``alpha_points`` and drive/brake sweeps of ``slip_points`` at 0, -3,
+-6 deg, 0.5 % noise, ISO frame read with ``convention="iso8855"``. The noise alone gives
+an nRMSE of about 0.005.
+
+    python benches/python/fit_quality.py [alpha_points slip_points] [model ...]
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "crates/tiretrac-py/tests"))
+import mf61  # noqa: E402
+
+import tiretrac as tt  # noqa: E402
+from tiretrac import fitting  # noqa: E402
+
+LEVELS = ("load_level", "pressure_level", "camber_level")
+
+
+def rig_data(c: dict[str, np.ndarray], rows: np.ndarray) -> fitting.FitData:
+    return fitting.from_arrays(
+        sx=c["kappa"][rows], alpha=c["alpha"][rows], fz=c["fz"][rows], v=c["v"][rows],
+        fx=c["fx"][rows], fy=c["fy"][rows], camber=c["camber"][rows],
+        pressure=c["pressure"][rows], convention="iso8855",
+    )
+
+
+def figures(fit, c: dict[str, np.ndarray], rows: np.ndarray) -> dict[str, float]:
+    """Mean over the groups among ``rows`` of cornering ``Fy`` and drive/brake ``Fx``,
+    ``Fy`` nRMSE."""
+    data = rig_data(c, rows)
+    pred = fit.predict(data)
+    keys = np.stack([c[k][rows] for k in LEVELS], axis=1)
+    sweep = c["sweep"][rows]
+    out: dict[str, list[float]] = {"corner fy": [], "combined fx": [], "combined fy": []}
+    for key in np.unique(keys, axis=0):
+        g = np.all(keys == key, axis=1)
+        for name, kind, ch in (("corner fy", 0, "fy"), ("combined fx", 1, "fx"),
+                               ("combined fy", 1, "fy")):
+            m = g & (sweep == kind)
+            y = data.channel(ch)[m]
+            out[name].append(float(np.sqrt(np.mean((pred[ch][m] - y) ** 2)) / np.ptp(y)))
+    return {k: float(np.mean(v)) for k, v in out.items()}
+
+
+def row(label: str, d: dict[str, float]) -> str:
+    return f"{label:<22}" + "".join(f"{v:>13.4f}" for v in d.values())
+
+
+def main(alpha_points: int, slip_points: int, models: list[str]) -> None:
+    c = mf61.programme(alpha_points=alpha_points, slip_points=slip_points)
+    everything = np.arange(len(c["fx"]))
+    print(f"{len(everything)} rows; targets 0.020, 0.029, 0.053; held-out within 1.25x")
+    print(f"{'':<22}{'corner fy':>13}{'combined fx':>13}{'combined fy':>13}")
+    for m in models:
+        t = time.perf_counter()
+        f = tt.fit(rig_data(c, everything), m, operating_range=True)
+        wall = time.perf_counter() - t
+        print(f"{m} ({len(f.free)} free, {wall:.1f} s)")
+        print(row("  in sample", figures(f, c, everything)))
+        for level, held_id, name in (("pressure_level", 1, "pressure"),
+                                     ("camber_level", 2, "camber")):
+            held = c[level] == held_id
+            train, test = np.flatnonzero(~held), np.flatnonzero(held)
+            g = tt.fit(rig_data(c, train), m, operating_range=True)
+            inside, outside = figures(g, c, train), figures(g, c, test)
+            print(row(f"  {name}: fitted", inside))
+            print(row(f"  {name}: held out", outside)
+                  + "   ratio " + " ".join(f"{outside[k] / inside[k]:.2f}" for k in inside))
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    points = [int(a) for a in args if a.isdigit()]
+    names = [a for a in args if not a.isdigit()]
+    main(*(points or [241, 121])[:2], names or list(tt.MODEL_NAMES))
