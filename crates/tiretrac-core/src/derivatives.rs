@@ -467,7 +467,8 @@ impl AnyModel {
     /// [`RangeLaws::tire_data`](crate::types::range::RangeLaws::tire_data)) and of the
     /// equivalent slip angle with respect to `sx`, `alpha`, `gamma` and the contact
     /// length. The conicity force `c Fz xi_a/L` is differentiated with the adhesion
-    /// limit's own dual-number derivatives. One-sided where the model's are (module
+    /// limit's own dual-number derivatives, the rolling resistance `-f_r Fz` exactly.
+    /// One-sided where the model's are (module
     /// documentation).
     ///
     /// # Errors
@@ -491,14 +492,17 @@ impl AnyModel {
             *g += c * point.op.fz * f.adhesion_limit[k];
         }
         fy[2] += c * t.adhesion_limit;
+        // Fx gains -f_r Fz.
+        let mut fx = f.fx;
+        fx[2] -= point.rolling_resistance;
         let d = Derivatives {
             inputs: InputJacobian {
-                fx: input_gradient(&f.fx),
+                fx: input_gradient(&fx),
                 fy: input_gradient(&fy),
                 mz: f.mz.as_ref().map(input_gradient),
             },
             params: ParamJacobian {
-                fx: param_gradient(&f.fx),
+                fx: param_gradient(&fx),
                 fy: param_gradient(&fy),
                 mz: f.mz.as_ref().map(param_gradient),
             },
@@ -568,7 +572,8 @@ mod range_tests {
 
     /// Every derivative through the laws equals a central difference of the evaluation
     /// through the laws, for every model, at loads and pressures off the reference, with
-    /// camber, ply steer, conicity and load-dependent friction and stiffness.
+    /// camber, ply steer, conicity, rolling resistance and load-dependent friction and
+    /// stiffness.
     #[test]
     fn range_derivatives_are_central_differences() {
         let mut laws = RangeLaws::fr70_14_si();
@@ -576,6 +581,7 @@ mod range_tests {
         laws.camber_thrust_factor = 1.7;
         laws.friction_pressure_slope = 0.2;
         laws.conicity = 0.01;
+        laws.rolling_resistance = 0.012;
         let base = TireParams::fr70_14_si();
         let p0 = laws.nominal_pressure;
         let points = [

@@ -519,6 +519,7 @@ fn default_free(channels: &[Channel], ops: &[OperatingPoint]) -> Vec<RangeParam>
     let mut laws = vec!["static_friction_saturation", "sliding_friction_saturation"];
     if has(Channel::Fx) {
         laws.push("braking_compliance_share");
+        laws.push("rolling_resistance");
     }
     if has(Channel::Fy) || has(Channel::Mz) {
         laws.push("cornering_compliance_share");

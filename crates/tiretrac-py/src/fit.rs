@@ -5,8 +5,8 @@
 
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
-use tiretrac_core::types::range::RangeLaws;
+use pyo3::types::{PyDict, PyList, PyTuple};
+use tiretrac_core::types::range::{RangeLaws, LAW_COUNT};
 use tiretrac_fit::procedures::{self, LinearPart, LinearPartOptions};
 use tiretrac_fit::range::{evaluate_range, Held};
 use tiretrac_fit::{
@@ -586,9 +586,10 @@ pub fn fit_run<'py>(
     result_dict(py, &result, held)
 }
 
-/// The laws from a dict of their 14 parameters (every key required).
+/// The laws from a dict of their parameters (every key of `RangeLaws::PARAMETERS`
+/// required).
 pub(crate) fn laws_from(d: &Bound<'_, PyDict>) -> PyResult<RangeLaws> {
-    let mut v = [0.0; 14];
+    let mut v = [0.0; LAW_COUNT];
     for (slot, p) in v.iter_mut().zip(RangeLaws::PARAMETERS.iter()) {
         *slot = d
             .get_item(p.name)?
@@ -745,7 +746,7 @@ fn range_result_dict<'py>(py: Python<'py>, r: &RangeFitResult) -> PyResult<Bound
 
 /// Fit ``model`` over its operating range to report-frame ``data`` (dict of arrays as
 /// for :func:`fit_run`) with ``options`` (dict: ``initial`` TireParams at the reference
-/// condition, ``laws`` dict of the 14 law parameters (start values; the reference load
+/// condition, ``laws`` dict of the 15 law parameters (start values; the reference load
 /// and the nominal pressure), ``channels``, ``free``, ``fixed`` (tyre or law parameter
 /// names), ``camber``, ``pressure`` arrays (one per row), ``groups`` (int per row, -1: no
 /// group), ``max_rows``, ``patience``, ``start_from_reference``). The GIL is released
@@ -890,7 +891,7 @@ pub fn fit_range_derivatives<'py>(
     Ok(out)
 }
 
-/// The operating-range laws of the dict ``laws`` (every one of the 14 parameters),
+/// The operating-range laws of the dict ``laws`` (every one of the 15 parameters),
 /// validated by the core (``RangeLaws::new``: each within its range, the reference
 /// deflection below the radius), as a dict. Raises ``FitError`` for a missing key and
 /// the core's ``ParameterError`` for a value out of range.
@@ -902,6 +903,8 @@ pub fn range_laws<'py>(py: Python<'py>, laws: &Bound<'py, PyDict>) -> PyResult<B
 /// Add the functions and the exception to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("FitError", m.py().get_type::<PyFitError>())?;
+    let names = RangeLaws::PARAMETERS.iter().map(|p| p.name);
+    m.add("LAW_PARAMETERS", PyTuple::new(m.py(), names)?)?;
     m.add_function(wrap_pyfunction!(fit_import, m)?)?;
     m.add_function(wrap_pyfunction!(fit_export, m)?)?;
     m.add_function(wrap_pyfunction!(fit_load_clusters, m)?)?;

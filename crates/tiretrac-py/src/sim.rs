@@ -23,7 +23,7 @@ fn core<T>(r: Result<T, tiretrac_core::Error>) -> PyResult<T> {
     r.map_err(|e| CoreError::from(e).into())
 }
 
-/// The operating range from the `laws=` keyword (a dict of the 14 law parameters) or
+/// The operating range from the `laws=` keyword (a dict of the 15 law parameters) or
 /// the `load_scaling=` / `load_table=` keywords (at most one of the three).
 fn operating_range(
     scaling: Option<(f64, f64, f64, f64)>,
@@ -182,7 +182,7 @@ impl PyWheelStep {
 /// ``v_low``; ``low_speed_damping`` [-]: the damping gain there;
 /// ``relaxation_lengths``: ``(sigma_x, sigma_y)`` [length], default from the tire
 /// (``L/2 + C/K``); ``load_scaling`` / ``load_table``: load dependence as in
-/// :func:`tire_at_load`, or ``laws``: the operating-range laws (a dict of the 14 law
+/// :func:`tire_at_load`, or ``laws``: the operating-range laws (a dict of the 15 law
 /// parameters, e.g. ``RangeFit.laws``; the model's tyre is the one at their reference
 /// condition), at most one of the three (default: off); ``pressure``: the inflation
 /// pressure for the laws (default: their nominal one). Raises ``ValueError`` for invalid

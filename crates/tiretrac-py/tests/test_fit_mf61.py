@@ -1,7 +1,7 @@
 """The operating-range fit on the programme of a published Magic Formula 6.1 tyre
-(``mf61``: the MFeval sample property file, with load, pressure and camber terms),
-read in the ISO frame as a user's rig file would be; and the Magic Formula
-implementation itself, against the meaning of its coefficients."""
+(``mf61``: the MFeval sample property file, with load, pressure and camber terms and a
+longitudinal force offset ``p_Vx1``), read in the ISO frame as a user's rig file would be;
+and the Magic Formula implementation itself, against the meaning of its coefficients."""
 
 from __future__ import annotations
 
@@ -64,6 +64,23 @@ def mean_group_nrmse(fit, c, rows) -> dict[str, float]:
             e.append(np.sqrt(np.mean((pred[ch][g] - y[g]) ** 2)) / np.ptp(y[g]))
         out[ch] = float(np.mean(e))
     return out
+
+
+def test_rolling_resistance_takes_up_the_longitudinal_offset(columns) -> None:
+    """The MF 6.1 tyre's ``Fx`` at zero slip is ``+0.068 Fz`` in the driving direction:
+    the fit returns a negative rolling resistance, and freeing it lowers the mean
+    per-group ``fx`` nRMSE by more than a tenth (measured 0.023 against 0.028 for
+    HSRI-NBS-II) and leaves ``fy`` within 2 %."""
+    data = rig_data(columns, np.arange(len(columns["fx"])))
+    free = tt.fit(data, "hsri_nbs_2", operating_range=True)
+    held = tt.fit(data, "hsri_nbs_2", operating_range=True, fix={"rolling_resistance": 0.0})
+    assert "rolling_resistance" in free.free
+    assert "rolling_resistance" not in held.free
+    assert -0.1 < free.laws["rolling_resistance"] < -0.01
+    e, e0 = free.mean_group_nrmse, held.mean_group_nrmse
+    assert e["fx"] < 0.9 * e0["fx"], (e, e0)
+    assert e["fy"] < 1.02 * e0["fy"], (e, e0)
+    assert len(free.free) <= 15
 
 
 def test_prediction_of_the_third_pressure(columns) -> None:

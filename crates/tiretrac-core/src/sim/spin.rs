@@ -450,7 +450,11 @@ fn wheel_force_gradients<M: TractionModel>(
                 vx: 0.0,
             }
         };
-        let [fx, fy, mz] = derivatives(&op)?;
+        let [mut fx, fy, mz] = derivatives(&op)?;
+        // The rolling resistance -f_r Fz (model frame).
+        if let Some(d) = fx.as_mut() {
+            d[2] -= offsets.rolling_resistance;
+        }
         Ok([
             Some(g(fx, false)),
             Some(g(fy, false)),
@@ -692,6 +696,7 @@ mod tests {
             camber: 0.04,
             ply_steer: 0.003,
             conicity: 0.0,
+            rolling_resistance: 0.012,
             camber_slip: 0.02,
         };
         for name in MODEL_NAMES {

@@ -388,16 +388,18 @@ impl<M: TractionModel + Sized> Wheel<M> {
         Ok(self.commit(fz, &advanced, &f))
     }
 
-    /// The wheel's camber in `motion` and the tyre's offsets (ply steer, conicity and
+    /// The wheel's camber in `motion` and the tyre's offsets (ply steer, conicity, rolling
+    /// resistance and
     /// the camber's equivalent slip of the operating range, for `tire`, the tyre at the
     /// wheel's load), as [`evaluate_wheel_with`] takes them.
     #[inline(always)]
     pub(crate) fn offsets(&self, motion: &WheelMotion, tire: &TireParams) -> Offsets {
-        let (ply_steer, conicity) = self.load.offsets();
+        let (ply_steer, conicity, rolling_resistance) = self.load.offsets();
         Offsets {
             camber: motion.camber,
             ply_steer,
             conicity,
+            rolling_resistance,
             camber_slip: self.load.camber_slip(tire),
         }
     }
@@ -850,30 +852,47 @@ mod range_tests {
         assert!(brush_fy(p_hi) < brush_fy(None));
     }
 
+    /// The traction of wheel `w` rolling freely at `v` (spin `v / R`, no slip angle) under
+    /// `fz`, settled over 3 s of 1 ms steps.
+    fn settled(w: &mut Wheel<AnyModel>, v: f64, fz: f64) -> Traction {
+        let m = WheelMotion::new(v, 0.0, v / 0.3, 0.3);
+        let mut s = w.step(1e-3, &m, fz).unwrap();
+        for _ in 0..3000 {
+            s = w.step(1e-3, &m, fz).unwrap();
+        }
+        s.traction
+    }
+
+    /// Ply steer reverses with the rolling direction, conicity does not, and the rolling
+    /// resistance `-f_r Fz` opposes the rolling: backwards travelling forwards, forwards
+    /// reversing, and none at standstill (the blend through `vx = 0`).
     #[test]
-    fn ply_steer_reverses_with_the_rolling_direction_and_conicity_does_not() {
+    fn offsets_in_both_rolling_directions() {
         let mut laws = RangeLaws::fr70_14_si();
         laws.ply_steer = 0.002;
         let fz = laws.reference_load;
-        let free = |w: &mut Wheel<AnyModel>, v: f64| {
-            let m = WheelMotion::new(v, 0.0, v / 0.3, 0.3);
-            let mut s = w.step(1e-3, &m, fz).unwrap();
-            for _ in 0..3000 {
-                s = w.step(1e-3, &m, fz).unwrap();
-            }
-            s.traction.fy
-        };
+        let free = |w: &mut Wheel<AnyModel>, v: f64| settled(w, v, fz);
         let mut w = laws_wheel("hsri_nbs_2", laws);
-        let (fwd, rev) = (free(&mut w, 15.0), free(&mut w, -15.0));
+        let (fwd, rev) = (free(&mut w, 15.0).fy, free(&mut w, -15.0).fy);
         assert!(fwd < 0.0, "{fwd}"); // like a positive slip angle
         assert!((fwd + rev).abs() < 1e-9 * fwd.abs(), "{fwd} {rev}");
         laws.ply_steer = 0.0;
         laws.conicity = 0.01;
         let mut w = laws_wheel("hsri_nbs_2", laws);
-        let (fwd, rev) = (free(&mut w, 15.0), free(&mut w, -15.0));
+        let (fwd, rev) = (free(&mut w, 15.0).fy, free(&mut w, -15.0).fy);
         // Complete adhesion at zero slip: Fy = c Fz in both directions.
         assert!((fwd - 0.01 * fz).abs() < 1e-9 * fz, "{fwd}");
         assert!((rev - 0.01 * fz).abs() < 1e-9 * fz, "{rev}");
+        laws.conicity = 0.0;
+        laws.rolling_resistance = 0.012;
+        for name in crate::MODEL_NAMES {
+            let mut w = laws_wheel(name, laws);
+            let (fwd, rev) = (free(&mut w, 15.0).fx, free(&mut w, -15.0).fx);
+            let rest = free(&mut w, 0.0).fx;
+            assert!((fwd + 0.012 * fz).abs() < 1e-9 * fz, "{name} {fwd}");
+            assert!((rev - 0.012 * fz).abs() < 1e-9 * fz, "{name} {rev}");
+            assert!(rest.abs() < 1e-9 * fz, "{name} {rest}");
+        }
     }
 
     /// With the laws camber reaches the model as its equivalent slip angle: a free-rolling

@@ -23,7 +23,7 @@ use crate::sim::saturation::{Clamped, MAX_SLIP_ANGLE};
 use crate::types::error::{DomainError, Error};
 use crate::types::operating::OperatingPoint;
 use crate::types::operating::MAX_MAGNITUDE;
-use crate::types::range::camber_equivalent_slip_angle;
+use crate::types::range::{camber_equivalent_slip_angle, with_offset_forces};
 use crate::types::traction::Traction;
 
 /// Name used in the errors of the kinematics (which know no model).
@@ -291,6 +291,10 @@ pub struct Offsets {
     pub ply_steer: f64,
     /// `c` [-]: conicity, `Fy += c Fz xi_a/L` in the wheel frame (it does not reverse).
     pub conicity: f64,
+    /// `f_r` [-]: rolling resistance, `Fx -= f_r Fz` in the model frame (it opposes the
+    /// rolling, so it reverses with it, and the blend through `vx = 0` takes it to 0 at
+    /// standstill).
+    pub rolling_resistance: f64,
     /// `k_g L / (6 R)` [-]: the camber's equivalent lateral slip per unit `sin(gamma)`
     /// ([`OperatingRange::camber_slip`](crate::types::range::OperatingRange::camber_slip));
     /// with it the model is evaluated at the equivalent slip angle and zero camber
@@ -330,7 +334,8 @@ pub(crate) fn model_point(
     OperatingPoint::new(sx, alpha, fz, v).with_camber(camber)
 }
 
-/// `model` at `op` in the model frame of direction `s`, with the conicity force.
+/// `model` at `op` in the model frame of direction `s`, with the conicity and
+/// rolling-resistance forces.
 #[inline(always)]
 fn evaluate_in_frame<M: TractionModel + ?Sized>(
     model: &M,
@@ -338,11 +343,12 @@ fn evaluate_in_frame<M: TractionModel + ?Sized>(
     s: f64,
     offsets: &Offsets,
 ) -> Result<Traction, Error> {
-    let mut t = model.evaluate(op)?;
-    if offsets.conicity != 0.0 {
-        t.fy += s * offsets.conicity * op.fz * t.adhesion_limit;
-    }
-    Ok(t)
+    Ok(with_offset_forces(
+        model.evaluate(op)?,
+        op.fz,
+        s * offsets.conicity,
+        offsets.rolling_resistance,
+    ))
 }
 
 /// Evaluate `model` at body-frame slips `slip` of a wheel travelling with longitudinal

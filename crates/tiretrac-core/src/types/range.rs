@@ -8,12 +8,13 @@
 //! one concept that gives the tyre at `(Fz, p)` from the tyre at its reference condition
 //! `(Fz0, p0)`, in one of three forms:
 //!
-//! * [`RangeLaws`], laws with 14 parameters, each with a unit and a meaning
+//! * [`RangeLaws`], laws with 15 parameters, each with a unit and a meaning
 //!   ([`RangeLaws::PARAMETERS`]): the contact length from the tyre's deflection, the
 //!   traction stiffnesses from the tread (brush theory) in series with a load-independent
 //!   part that the pressure stiffens, the friction coefficients from the mean contact
 //!   pressure (and a first-order pressure term), the carcass rates from the inflation
-//!   pressure, the ply-steer and conicity offsets, and camber as its equivalent slip
+//!   pressure, the ply-steer, conicity and rolling-resistance offsets, and camber as its
+//!   equivalent slip
 //!   angle ([`RangeLaws::point`]);
 //! * [`LoadScaling`], a power law `X(Fz) = X0 (Fz / Fz0)^n` for `L`, `Cs`, `Calpha`;
 //! * [`LoadTable`], piecewise-linear interpolation in `Fz` of measured `L`, `Cs`, `Calpha`.
@@ -35,7 +36,7 @@ use crate::types::traction::Traction;
 /// One pound-force per square inch in pascals.
 pub const PSI_IN_PA: f64 = LBF_IN_N / (INCH_IN_M * INCH_IN_M);
 
-/// The operating-range laws of one tyre: 14 parameters, each with a unit and a physical
+/// The operating-range laws of one tyre: 15 parameters, each with a unit and a physical
 /// meaning (table in [`RangeLaws::PARAMETERS`]). The tyre's own [`TireParams`] are its
 /// values at the reference condition `(Fz0, p0)`; [`RangeLaws::tire_data`] gives them at
 /// any `(Fz, p)`.
@@ -54,7 +55,7 @@ pub const PSI_IN_PA: f64 = LBF_IN_N / (INCH_IN_M * INCH_IN_M);
 ///                                         tread (~L^2) in series with the rest (~k)
 /// mu   = mu_ref (1 + p_mu (P - 1)) / (1 - m + m q),  q = (Fz / Fz0) / r
 ///                                         mean contact pressure ratio, pressure slope
-/// alpha_eff = alpha + ply_steer;  Fy += conicity Fz (xi_a / L)
+/// alpha_eff = alpha + ply_steer;  Fy += conicity Fz (xi_a / L);  Fx -= f_r Fz
 /// tan(alpha_eq) = tan(alpha_eff) - (1 - sx) k_g L sin(gamma) / (6 R)   camber
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -106,7 +107,16 @@ pub struct RangeLaws<T = f64> {
     /// the value at `p0`): the first-order pressure term of the Magic Formula's peak
     /// friction (`p_Px3`, `p_Py3`), which no brush law gives.
     pub friction_pressure_slope: T,
+    /// `f_r` [-], `-0.1..=0.1`: rolling resistance, a longitudinal force `-f_r Fz`
+    /// opposing the rolling at every slip (the hysteresis of the deforming carcass and
+    /// tread; 0.005-0.03 for car and racing tyres). A negative value is no physical
+    /// rolling resistance: it is what a rig's zero offset of `Fx` fits to (the Magic
+    /// Formula's `p_Vx1`).
+    pub rolling_resistance: T,
 }
+
+/// The number of [`RangeLaws`] parameters.
+pub const LAW_COUNT: usize = 15;
 
 /// One parameter of [`RangeLaws`]: its field name, symbol, unit and meaning.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -156,7 +166,7 @@ const TINY: f64 = 1.0 / MAX_MAGNITUDE;
 impl<T: Copy> RangeLaws<T> {
     /// The parameters as an array, in the order of [`RangeLaws::PARAMETERS`].
     #[must_use]
-    pub const fn to_array(&self) -> [T; 14] {
+    pub const fn to_array(&self) -> [T; LAW_COUNT] {
         [
             self.reference_load,
             self.nominal_pressure,
@@ -172,12 +182,13 @@ impl<T: Copy> RangeLaws<T> {
             self.conicity,
             self.camber_thrust_factor,
             self.friction_pressure_slope,
+            self.rolling_resistance,
         ]
     }
 
     /// The laws from an array in the order of [`RangeLaws::PARAMETERS`].
     #[must_use]
-    pub const fn from_array(v: [T; 14]) -> Self {
+    pub const fn from_array(v: [T; LAW_COUNT]) -> Self {
         Self {
             reference_load: v[0],
             nominal_pressure: v[1],
@@ -193,6 +204,7 @@ impl<T: Copy> RangeLaws<T> {
             conicity: v[11],
             camber_thrust_factor: v[12],
             friction_pressure_slope: v[13],
+            rolling_resistance: v[14],
         }
     }
 }
@@ -200,7 +212,7 @@ impl<T: Copy> RangeLaws<T> {
 impl RangeLaws<f64> {
     /// The parameters: name, symbol, unit, meaning and range, in the order of
     /// [`to_array`](Self::to_array).
-    pub const PARAMETERS: [LawParameter; 14] = [
+    pub const PARAMETERS: [LawParameter; LAW_COUNT] = [
         law("reference_load", "Fz0", "force", "load at which the tyre's parameters hold", TINY, MAX_MAGNITUDE),
         law("nominal_pressure", "p0", "pressure", "inflation pressure at which the tyre's parameters hold", TINY, MAX_MAGNITUDE),
         law("radius", "R", "length", "unloaded outer radius", TINY, MAX_MAGNITUDE),
@@ -215,6 +227,7 @@ impl RangeLaws<f64> {
         law("conicity", "c", "-", "lateral force per unit load at zero slip from the cone shape", -0.1, 0.1),
         law("camber_thrust_factor", "k_g", "-", "camber thrust over the thin-disc brush value Calpha L sin(gamma) / (6 R)", 0.0, 10.0),
         law("friction_pressure_slope", "p_mu", "-", "relative change of friction per relative change of pressure", -1.0, 1.0),
+        law("rolling_resistance", "f_r", "-", "longitudinal force per unit load opposing the rolling at every slip", -0.1, 0.1),
     ];
 
     /// Validate `laws`.
@@ -268,10 +281,8 @@ impl RangeLaws<f64> {
             static_friction_saturation: 0.0,
             sliding_friction_saturation: 0.0,
             carcass_inflation_share: 0.0,
-            ply_steer: 0.0,
-            conicity: 0.0,
-            camber_thrust_factor: 1.0,
-            friction_pressure_slope: 0.0,
+            // No offsets, the thin-disc camber thrust, no pressure term: as the FR70-14.
+            ..Self::fr70_14()
         })
     }
 
@@ -289,8 +300,9 @@ impl RangeLaws<f64> {
     ///   reference (the load sensitivity typical of passenger tyres; the report's
     ///   friction law has no load term);
     /// * `e_K = 0.5` (the carcass rates, measured at 24 psi only, half membrane);
-    /// * no ply steer or conicity (the report's symmetric model tyre); the thin-disc
-    ///   camber thrust (`k_g = 1`).
+    /// * no ply steer, conicity or rolling resistance (the report's symmetric model
+    ///   tyre, whose tests measure no force at zero slip); the thin-disc camber thrust
+    ///   (`k_g = 1`).
     ///
     /// These are estimates where the report's data were lost or never taken; the
     /// reasoning is in `docs/derivations/10-operating-range.md`.
@@ -311,6 +323,7 @@ impl RangeLaws<f64> {
             conicity: 0.0,
             camber_thrust_factor: 1.0,
             friction_pressure_slope: 0.0,
+            rolling_resistance: 0.0,
         }
     }
 
@@ -338,8 +351,8 @@ impl RangeLaws<f64> {
 }
 
 /// One operating point seen through the laws: the tyre at its load and pressure, the
-/// point the models evaluate there, and the conicity force to add to their result
-/// ([`RangeLaws::point`]).
+/// point the models evaluate there, and the conicity and rolling-resistance forces to
+/// add to their result ([`RangeLaws::point`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RangedPoint {
     /// The tyre at the point's load and pressure ([`RangeLaws::tire_at`]).
@@ -349,17 +362,37 @@ pub struct RangedPoint {
     pub op: OperatingPoint,
     /// `c` [-]: the conicity of the laws, `Fy += c Fz xi_a/L` ([`finish`](Self::finish)).
     pub conicity: f64,
+    /// `f_r` [-]: the rolling resistance of the laws, `Fx -= f_r Fz`
+    /// ([`finish`](Self::finish)).
+    pub rolling_resistance: f64,
 }
 
 impl RangedPoint {
-    /// A model's traction at [`op`](Self::op) with the conicity force added.
+    /// A model's traction at [`op`](Self::op) with the conicity and rolling-resistance
+    /// forces added (neither changes the aligning moment, the adhesion limit or the
+    /// mode).
     #[must_use]
-    pub fn finish(&self, mut traction: Traction) -> Traction {
-        if self.conicity != 0.0 {
-            traction.fy += self.conicity * self.op.fz * traction.adhesion_limit;
-        }
-        traction
+    pub fn finish(&self, traction: Traction) -> Traction {
+        with_offset_forces(traction, self.op.fz, self.conicity, self.rolling_resistance)
     }
+}
+
+/// `traction` (a model's, at load `fz`) with the conicity force `Fy += conicity Fz xi_a/L`
+/// and the rolling resistance `Fx -= rolling_resistance Fz` added, in the model's frame.
+#[inline(always)]
+pub(crate) fn with_offset_forces(
+    mut traction: Traction,
+    fz: f64,
+    conicity: f64,
+    rolling_resistance: f64,
+) -> Traction {
+    if conicity != 0.0 {
+        traction.fy += conicity * fz * traction.adhesion_limit;
+    }
+    if rolling_resistance != 0.0 {
+        traction.fx -= rolling_resistance * fz;
+    }
+    traction
 }
 
 /// The slip angle \[rad\] with which a model at zero camber gives the camber thrust of
@@ -424,10 +457,10 @@ impl RangeLaws<f64> {
 impl RangeLaws<f64> {
     /// `op` through the laws: the tyre at `(op.fz, op.pressure)` (nominal pressure when
     /// `None`), the slip angle with the ply steer and the camber's equivalent slip
-    /// ([`camber_equivalent_slip_angle`], with the contact length at the point), and the
-    /// conicity. `base` is the tyre at the reference condition. A model evaluates
-    /// [`RangedPoint::op`] with [`RangedPoint::tire`] and [`RangedPoint::finish`] adds
-    /// the conicity; at zero camber, the reference load and the nominal pressure, with no
+    /// ([`camber_equivalent_slip_angle`], with the contact length at the point), the
+    /// conicity and the rolling resistance. `base` is the tyre at the reference
+    /// condition. A model evaluates [`RangedPoint::op`] with [`RangedPoint::tire`] and
+    /// [`RangedPoint::finish`] adds the conicity and rolling-resistance forces; at zero camber, the reference load and the nominal pressure, with no
     /// offsets, that is the model's own result bit for bit.
     ///
     /// # Errors
@@ -456,6 +489,7 @@ impl RangeLaws<f64> {
                 ..*op
             },
             conicity: self.conicity,
+            rolling_resistance: self.rolling_resistance,
         })
     }
 }
@@ -820,12 +854,13 @@ impl OperatingRange {
         }
     }
 
-    /// `(ply steer [rad], conicity [-])`: the offsets of the laws (zero for the others).
+    /// `(ply steer [rad], conicity [-], rolling resistance [-])`: the offsets of the laws
+    /// (zero for the others).
     #[must_use]
-    pub const fn offsets(&self) -> (f64, f64) {
+    pub const fn offsets(&self) -> (f64, f64, f64) {
         match self {
-            OperatingRange::Laws(l) => (l.ply_steer, l.conicity),
-            _ => (0.0, 0.0),
+            OperatingRange::Laws(l) => (l.ply_steer, l.conicity, l.rolling_resistance),
+            _ => (0.0, 0.0, 0.0),
         }
     }
 
@@ -1068,10 +1103,10 @@ mod tests {
         }
         assert!(OperatingRange::Off.nominal_pressure().is_none());
         assert_eq!(laws.nominal_pressure(), Some(24.0));
-        assert_eq!(laws.offsets(), (0.0, 0.0));
+        assert_eq!(laws.offsets(), (0.0, 0.0, 0.0));
         let names: std::collections::BTreeSet<_> =
             RangeLaws::PARAMETERS.iter().map(|p| p.name).collect();
-        assert_eq!(names.len(), 14);
+        assert_eq!(names.len(), LAW_COUNT);
         assert!(RangeLaws::PARAMETERS.len() <= 15);
     }
 
@@ -1132,7 +1167,7 @@ mod tests {
     fn exact_derivatives_through_the_laws_match_central_differences() {
         use crate::num::dual::Dual;
         use crate::types::params::Param;
-        const N: usize = 16;
+        const N: usize = LAW_COUNT + 2;
         let mut laws = RangeLaws::fr70_14();
         laws.ply_steer = 0.01;
         laws.friction_pressure_slope = 0.2;
@@ -1140,8 +1175,8 @@ mod tests {
         let (fz, p) = (1300.0, 27.0);
         let seed = |x: f64, k: usize| Dual::<N>::seeded(x, Some(k));
         let arr = laws.to_array();
-        let mut dual = [Dual::<N>::seeded(0.0, None); 14];
-        for k in 0..14 {
+        let mut dual = [Dual::<N>::seeded(0.0, None); LAW_COUNT];
+        for k in 0..LAW_COUNT {
             dual[k] = seed(arr[k], k);
         }
         let dl = RangeLaws::from_array(dual);
@@ -1158,12 +1193,13 @@ mod tests {
             sliding_friction_x: cst(b.sliding_friction_x),
             sliding_friction_y: cst(b.sliding_friction_y),
         };
-        let out = dl.tire_data(&db, seed(fz, 14), seed(p, 15));
-        let eval = |v: [f64; 14], fz: f64, p: f64| RangeLaws::from_array(v).tire_data(b, fz, p);
+        let out = dl.tire_data(&db, seed(fz, LAW_COUNT), seed(p, LAW_COUNT + 1));
+        let eval =
+            |v: [f64; LAW_COUNT], fz: f64, p: f64| RangeLaws::from_array(v).tire_data(b, fz, p);
         for k in 0..N {
-            let x = if k < 14 {
+            let x = if k < LAW_COUNT {
                 arr[k]
-            } else if k == 14 {
+            } else if k == LAW_COUNT {
                 fz
             } else {
                 p
@@ -1173,8 +1209,8 @@ mod tests {
                 let mut v = arr;
                 let (mut f, mut q) = (fz, p);
                 match k {
-                    14 => f = x,
-                    15 => q = x,
+                    k if k == LAW_COUNT => f = x,
+                    k if k == LAW_COUNT + 1 => q = x,
                     _ => v[k] = x,
                 }
                 eval(v, f, q)

@@ -30,6 +30,9 @@ INCH_IN_M: float
 FOOT_IN_M: float
 #: Largest magnitude accepted for any parameter or operating input.
 MAX_MAGNITUDE: float
+#: Names of the operating-range law parameters, in the core's order
+#: (``RangeLaws::PARAMETERS``; ``tiretrac.fitting.LAW_PARAMETERS`` is this tuple).
+LAW_PARAMETERS: tuple[str, ...]
 #: Names of the instruction sets of the batch kernel this CPU and build run, from the
 #: narrowest to the widest (a subset of ``("scalar", "simd", "avx2", "avx512")``;
 #: ``isa=`` of :meth:`Model.evaluate`). Every one gives bit-identical results.
@@ -775,7 +778,7 @@ def fit_range_run(model: str, data: dict[str, Any], options: dict[str, Any]) -> 
     public interface is :func:`tiretrac.fitting.fit_operating_range`."""
 
 def range_laws(laws: dict[str, float]) -> dict[str, float]:
-    """The operating-range laws ``laws`` (all 14 parameters) validated by the core; raises
+    """The operating-range laws ``laws`` (all 15 parameters) validated by the core; raises
     ``FitError`` for a missing key and ``ParameterError`` for a value out of range. The
     public interface is :func:`tiretrac.units.load_laws` and the tyre files."""
 
@@ -866,7 +869,7 @@ class Wheel:
     ``v_low``; ``low_speed_damping`` [-]: the damping gain there; ``relaxation_lengths``:
     ``(sigma_x, sigma_y)`` [length], default from the tire (``L/2 + C/K``);
     ``load_scaling`` / ``load_table``: load dependence as in :func:`tire_at_load`, or
-    ``laws``: the operating-range laws (a dict of the 14 law parameters, e.g.
+    ``laws``: the operating-range laws (a dict of the 15 law parameters, e.g.
     ``RangeFit.laws``; the model's tyre is the one at their reference condition), at most
     one of the three (default: off); ``pressure``: the inflation pressure for the laws
     (default: their nominal one). Raises ``ValueError`` for invalid parameters.

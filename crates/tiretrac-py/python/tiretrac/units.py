@@ -319,7 +319,7 @@ _METADATA = ("model", "comment")
 def _checked_laws(name: str, laws: object) -> dict[str, float]:
     """The ``laws`` table of tyre file ``name``, validated by the core."""
     if not isinstance(laws, dict):
-        raise ValueError(f"tire file {name}: key 'laws' must be a table of the 14 law parameters")
+        raise ValueError(f"tire file {name}: key 'laws' must be a table of the 15 law parameters")
     for key, value in laws.items():
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ValueError(f"tire file {name}: laws key {key!r} must be a number, not {value!r}")

@@ -31,23 +31,8 @@ from .data import LEVEL_KEYS, TRANSITION_SHARE, FitData, checked
 
 __all__ = ["LAW_PARAMETERS", "RangeFit", "default_laws", "fit_operating_range"]
 
-#: The 14 law parameters, in the core's order (``RangeLaws::PARAMETERS``).
-LAW_PARAMETERS = (
-    "reference_load",
-    "nominal_pressure",
-    "radius",
-    "vertical_stiffness",
-    "vertical_inflation_share",
-    "braking_compliance_share",
-    "cornering_compliance_share",
-    "static_friction_saturation",
-    "sliding_friction_saturation",
-    "carcass_inflation_share",
-    "ply_steer",
-    "conicity",
-    "camber_thrust_factor",
-    "friction_pressure_slope",
-)
+#: The law parameters, in the core's order (``RangeLaws::PARAMETERS``).
+LAW_PARAMETERS: tuple[str, ...] = _tiretrac.LAW_PARAMETERS
 
 #: Share parameters' start values: the FR70-14 worked example's
 #: (``RangeLaws::fr70_14``, ``docs/derivations/10-operating-range.md``).
@@ -62,6 +47,7 @@ _START_SHARES = {
     "conicity": 0.0,
     "camber_thrust_factor": 1.0,
     "friction_pressure_slope": 0.0,
+    "rolling_resistance": 0.0,
 }
 
 #: Reference deflection over the radius assumed for the start laws (a loaded tyre
@@ -123,7 +109,7 @@ class RangeFit:
 
     - ``model``: registry name; ``params``: the tyre at the reference condition
       (``laws["reference_load"]``, ``laws["nominal_pressure"]``, zero camber);
-      ``laws``: the 14 law parameters (:data:`LAW_PARAMETERS`).
+      ``laws``: the 15 law parameters (:data:`LAW_PARAMETERS`).
     - ``free``: names of the fitted parameters (tyre and law), ``values``, ``stderr``
       (``None`` at a bound or for a singular information matrix), ``bounds``,
       ``correlation`` (matrix in the order of ``free``); ``held``: parameters held for
@@ -450,7 +436,8 @@ def fit_operating_range(
     - ``free``: tyre and law parameter names to fit (default: chosen from the data, at
       most 15: the tyre's stiffnesses and friction, the laws' load sensitivities, the
       pressure laws with several pressures, camber thrust with a non-zero camber, ply
-      steer and conicity with ``fy``; ``As`` with a spread of speeds); ``fix``: names held
+      steer and conicity with ``fy``, rolling resistance with ``fx``; ``As`` with a
+      spread of speeds); ``fix``: names held
       (a list) or ``name -> value`` (tyre or law parameters).
     - ``initial``: start tyre (default: the FR70-14 in ``data.units``; refitted on the
       reference group first); ``laws``: start values of law parameters replacing
