@@ -2,7 +2,8 @@
 figures a fit to a whole test programme is judged by: per load x pressure x camber
 group, the nRMSE (RMSE over the group's measured range) of ``Fy`` on the cornering sweep
 and of ``Fx`` and ``Fy`` on the drive/brake sweeps, averaged over the groups; then fitted
-at two pressures (two cambers) and evaluated on the third.
+without one level (the middle pressure, the middle or the largest camber) and evaluated
+on it.
 
 Data: ``crates/tiretrac-py/tests/mf61.py``, the MFeval sample MF 6.1 tyre (255/55 R20
 size, 6752 N, 260 kPa) swept at 4 loads x 3 pressures x 3 cambers (0, 2, 4 deg): a
@@ -71,8 +72,9 @@ def main(alpha_points: int, slip_points: int, models: list[str]) -> None:
         wall = time.perf_counter() - t
         print(f"{m} ({len(f.free)} free, {wall:.1f} s)")
         print(row("  in sample", figures(f, c, everything)))
-        for level, held_id, name in (("pressure_level", 1, "pressure"),
-                                     ("camber_level", 2, "camber")):
+        for level, held_id, name in (("pressure_level", 1, "260 kPa"),
+                                     ("camber_level", 1, "2 deg"),
+                                     ("camber_level", 2, "4 deg")):
             held = c[level] == held_id
             train, test = np.flatnonzero(~held), np.flatnonzero(held)
             g = tt.fit(rig_data(c, train), m, operating_range=True)
