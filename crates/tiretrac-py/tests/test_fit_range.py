@@ -310,3 +310,47 @@ def test_a_tyre_file_carries_the_laws_exactly(fitted, tmp_path: Path, suffix: st
         tt.load_tire(bad)
     with pytest.raises(ValueError, match="camber_thrust_factor"):
         load_laws(bad)
+
+
+def test_range_model_from_a_tyre_file_evaluates_like_the_fit(fitted, tmp_path) -> None:
+    """A tyre file written by ``RangeFit.save_tire`` read as a ``RangeModel`` gives the
+    fit's own forces and derivatives at any load, pressure and camber (bit for bit:
+    the file round-trips exactly), and at the reference condition the plain model's."""
+    path = fitted.save_tire(tmp_path / "tyre.toml")
+    tyre = fitting.RangeModel.from_file(path)
+    assert tyre == fitted.tire
+    assert (tyre.model, tyre.units) == (fitted.model, fitted.units)
+    grid = dict(sx=np.linspace(-0.2, 0.3, 7)[:, None], alpha_deg=np.linspace(-8, 8, 5),
+                fz=2900.0, v=10.0, camber_deg=2.5, pressure=240e3)
+    a, b = tyre.evaluate(**grid), fitted.evaluate(**grid)
+    assert a["fy"].shape == (7, 5)
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k])
+    da, db = tyre.derivatives(**grid), fitted.derivatives(**grid)
+    np.testing.assert_array_equal(da["fy"]["camber"], db["fy"]["camber"])
+    ref = dict(sx=np.linspace(-0.2, 0.3, 7), alpha_deg=3.0, fz=tyre.laws["reference_load"],
+               v=10.0)
+    plain = tt.MODELS[tyre.model](tyre.params).evaluate(**ref)
+    laws = dict(tyre.laws, ply_steer=0.0, conicity=0.0, rolling_resistance=0.0)
+    at_ref = fitting.RangeModel(tyre.model, tyre.params, laws, tyre.units).evaluate(**ref)
+    np.testing.assert_array_equal(at_ref["fx"], plain.fx)
+    np.testing.assert_array_equal(at_ref["fy"], plain.fy)
+
+
+def test_range_model_refuses_what_it_cannot_evaluate(fitted, tmp_path) -> None:
+    with pytest.raises(tt.FitError, match="unknown model 'dugoff'"):
+        fitting.RangeModel("dugoff", fitted.params, fitted.laws)
+    with pytest.raises(tt.FitError, match="no 'rolling_resistance'"):
+        laws = {k: v for k, v in fitted.laws.items() if k != "rolling_resistance"}
+        fitting.RangeModel(fitted.model, fitted.params, laws)
+    with pytest.raises(ValueError, match="camber_thrust_factor"):
+        fitting.RangeModel(fitted.model, fitted.params,
+                           dict(fitted.laws, camber_thrust_factor=11.0))
+    plain = tt.units.save_tire(fitted.params, tmp_path / "plain.toml", fitted.units)
+    with pytest.raises(tt.FitError, match="no 'laws' table"):
+        fitting.RangeModel.from_file(plain)
+    nameless = tt.units.save_tire(fitted.params, tmp_path / "nameless.toml", fitted.units,
+                                  laws=fitted.laws)
+    with pytest.raises(tt.FitError, match="no 'model' key"):
+        fitting.RangeModel.from_file(nameless)
+    assert fitting.RangeModel.from_file(nameless, model="goodyear").model == "goodyear"

@@ -334,7 +334,8 @@ def load_laws(path: str | os.PathLike[str]) -> dict[str, float] | None:
     :func:`save_tire` with ``laws=`` or ``RangeFit.save_tire``), validated, or ``None``
     when the file has none. With :func:`load_tire`'s tyre (the one at the laws'
     reference condition) they give the tyre at any load, pressure and camber, e.g.
-    ``sim.Wheel(tt.model(name, tire), laws=laws)``. Raises as :func:`load_tire`."""
+    ``sim.Wheel(tt.model(name, tire), laws=laws)``, or over arrays
+    ``tiretrac.fitting.RangeModel.from_file(path)``. Raises as :func:`load_tire`."""
     name = str(path)
     try:
         raw = Path(path).read_bytes()
@@ -378,7 +379,7 @@ def save_tire(
     value written by ``repr`` (the shortest text that reads back to the same float, so
     the round trip is exact; ``inf`` for a rigid carcass, ``"inf"`` in JSON), and
     optionally ``model`` and ``comment`` (strings that describe the file) and ``laws``
-    (the 14 operating-range law parameters, validated, as a ``laws`` table; ``tire`` is
+    (the 15 operating-range law parameters, validated, as a ``laws`` table; ``tire`` is
     then the tyre at their reference condition; :func:`load_laws` reads them). The tyre
     must be plausible in ``units`` (:func:`check_plausible`). Returns the path."""
     system = UnitSystem.of(tire) if units is None else UnitSystem.parse(units)

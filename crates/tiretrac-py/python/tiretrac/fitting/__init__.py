@@ -40,7 +40,8 @@ the GIL released, so a plain script needs no ``__main__`` guard), ``"process"`` 
 One tyre over a whole test programme (all loads, pressures and cambers with one parameter
 set of the core's operating-range laws): ``fit(data, model, operating_range=True)``
 (:func:`fit_operating_range`, a :class:`RangeFit` with ``free``, ``predict``, ``report``,
-``save``).
+``save``); the fitted tyre and laws alone, or read from a tyre file, are a
+:class:`RangeModel` (``evaluate``, ``derivatives`` at any load, pressure and camber).
 
 Jacobians: the core's exact parameter derivatives (dual numbers);
 :attr:`FitResult.jacobian` names the source (``"exact"``). The operating-range fit takes
@@ -48,7 +49,7 @@ central differences of the whole chain (laws, camber, model), in parallel over t
 
 The package's modules: ``data`` (:class:`FitData` and its import), ``procedures`` (the
 report's identification procedures), ``api`` (:func:`fit`, :func:`compare`,
-:func:`fit_many`), ``range`` (:func:`fit_operating_range`, :class:`RangeFit`),
+:func:`fit_many`), ``range`` (:func:`fit_operating_range`, :class:`RangeFit`, :class:`RangeModel`),
 ``parallel`` (running the jobs in a process or on an executor),
 ``results`` (:class:`FitResult`, :class:`GroupedFit`, :class:`Comparison`), ``report``
 (their text reports, JSON objects and tables) and ``plot``; the ``tiretrac fit`` command
@@ -74,7 +75,7 @@ from .procedures import (
     cornering_stiffness,
     over_the_road,
 )
-from .range import LAW_PARAMETERS, RangeFit, default_laws, fit_operating_range
+from .range import LAW_PARAMETERS, RangeFit, RangeModel, default_laws, fit_operating_range
 from .results import Comparison, FitResult, GroupedFit
 
 __all__ = [
@@ -88,6 +89,7 @@ __all__ = [
     "GroupedFit",
     "LAW_PARAMETERS",
     "RangeFit",
+    "RangeModel",
     "Stiffness",
     "braking_stiffness",
     "carcass_stiffness",

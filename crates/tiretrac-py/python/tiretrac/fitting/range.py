@@ -26,10 +26,10 @@ import numpy.typing as npt
 
 from .. import _tiretrac
 from .._tiretrac import FitError, TireParams
-from ..units import UnitSystem
+from ..units import UnitSystem, _read_table, load_laws, load_tire, save_tire
 from .data import LEVEL_KEYS, TRANSITION_SHARE, FitData, checked
 
-__all__ = ["LAW_PARAMETERS", "RangeFit", "default_laws", "fit_operating_range"]
+__all__ = ["LAW_PARAMETERS", "RangeFit", "RangeModel", "default_laws", "fit_operating_range"]
 
 #: The law parameters, in the core's order (``RangeLaws::PARAMETERS``).
 LAW_PARAMETERS: tuple[str, ...] = _tiretrac.LAW_PARAMETERS
@@ -101,6 +101,107 @@ def _middle(centres: Sequence[float]) -> float:
     """The middle level (the lower of the two middle ones for an even count)."""
     s = sorted(centres)
     return float(s[(len(s) - 1) // 2])
+
+
+@dataclass(frozen=True)
+class RangeModel:
+    """A model of one tyre over its operating range: the tyre ``params`` at the laws'
+    reference condition (``laws["reference_load"]``, ``laws["nominal_pressure"]``,
+    zero camber), the 15 law parameters ``laws`` (:data:`LAW_PARAMETERS`) and the
+    registry name ``model``, in the unit system ``units``. What a fit
+    (:attr:`RangeFit.tire`) or a tyre file with a ``laws`` table (:meth:`from_file`)
+    describes, evaluated over arrays at any load, pressure and camber.
+
+    Raises ``FitError`` for an unknown model, and the core's ``ParameterError`` for
+    laws out of range or a missing law parameter (``FitError``)."""
+
+    model: str
+    params: TireParams
+    laws: dict[str, float]
+    units: UnitSystem = UnitSystem.SI
+
+    def __post_init__(self) -> None:
+        if self.model not in _tiretrac.MODEL_NAMES:
+            known = ", ".join(_tiretrac.MODEL_NAMES)
+            raise FitError(f"unknown model {self.model!r}; known models: {known}")
+        if not isinstance(self.params, TireParams):
+            raise TypeError(f"params must be a TireParams, not {type(self.params).__name__}")
+        object.__setattr__(self, "laws", dict(_tiretrac.range_laws(dict(self.laws))))
+
+    @staticmethod
+    def from_file(path: str | os.PathLike[str], model: str | None = None) -> RangeModel:
+        """The tyre of tyre file ``path`` with its ``laws`` table (as written by
+        :meth:`RangeFit.save_tire` or :meth:`save`), for ``model`` (default: the file's
+        ``model`` key). Raises ``OSError``/``ValueError`` as
+        :func:`tiretrac.units.load_tire`, and ``FitError`` for a file without laws or
+        without a model."""
+        params, units = load_tire(path)
+        laws = load_laws(path)
+        if laws is None:
+            raise FitError(f"tire file {path}: no 'laws' table (a tyre at one condition)")
+        if model is None:
+            name = _read_table(str(path), Path(path).read_bytes()).get("model")
+            if not isinstance(name, str):
+                raise FitError(f"tire file {path}: no 'model' key; pass model=")
+            model = name
+        return RangeModel(model=model, params=params, laws=laws, units=units)
+
+    def save(self, path: str | os.PathLike[str], *, comment: str | None = None) -> Path:
+        """Write the tyre file (TOML by ``.toml``, else JSON) that :meth:`from_file`,
+        ``--tire`` (the tyre at the reference condition) and
+        :func:`tiretrac.units.load_laws` read back exactly. Returns the path."""
+        return save_tire(
+            self.params, path, self.units, model=self.model, comment=comment, laws=self.laws
+        )
+
+    def evaluate(
+        self,
+        *,
+        sx: npt.ArrayLike,
+        alpha: npt.ArrayLike | None = None,
+        alpha_deg: npt.ArrayLike | None = None,
+        fz: npt.ArrayLike,
+        v: npt.ArrayLike,
+        camber: npt.ArrayLike | None = None,
+        camber_deg: npt.ArrayLike | None = None,
+        pressure: npt.ArrayLike | None = None,
+    ) -> dict[str, np.ndarray]:
+        """The tyre at any operating points, report frame and :attr:`units`: ``sx``
+        [-], the slip angle ``alpha`` [rad] or ``alpha_deg``, ``fz``, ``v``, the camber
+        ``camber`` [rad] or ``camber_deg`` (default 0) and the inflation ``pressure``
+        (default the nominal one), broadcast together like the inputs of
+        ``Model.evaluate``. Returns ``fx``, ``fy`` (and ``mz``) of the broadcast shape.
+        Each point is evaluated through the laws one at a time (the core's
+        ``RangeLaws::point``: its own tyre), in parallel over rayon's pool with the GIL
+        released, not by the slice API's lane kernels. Raises ``TypeError`` for
+        non-real inputs and the core's domain errors (naming the model) for points
+        outside it."""
+        cols, shape = _columns(sx, alpha, alpha_deg, fz, v, camber, camber_deg, pressure)
+        out = _tiretrac.fit_range_evaluate(self.model, self.params, self.laws, cols)
+        return {k: np.asarray(x).reshape(shape) for k, x in out.items()}
+
+    def derivatives(
+        self,
+        *,
+        sx: npt.ArrayLike,
+        alpha: npt.ArrayLike | None = None,
+        alpha_deg: npt.ArrayLike | None = None,
+        fz: npt.ArrayLike,
+        v: npt.ArrayLike,
+        camber: npt.ArrayLike | None = None,
+        camber_deg: npt.ArrayLike | None = None,
+        pressure: npt.ArrayLike | None = None,
+    ) -> dict[str, dict[str, np.ndarray]]:
+        """The exact derivatives of ``fx``, ``fy`` (and ``mz``) with respect to ``sx``,
+        ``alpha`` [per rad], ``fz`` (through the laws' load dependence too), ``v``,
+        ``camber`` [per rad] and ``pressure``, at the points of :meth:`evaluate` (the same
+        inputs, broadcast): ``{"fx": {"sx": array, ..., "pressure": array}, ...}``. The
+        core's ``AnyModel::range_derivatives``: the model's dual-number derivatives
+        chained with those of the laws, of the camber's equivalent slip angle and of the
+        conicity and rolling-resistance forces. Raises as :meth:`evaluate`."""
+        cols, shape = _columns(sx, alpha, alpha_deg, fz, v, camber, camber_deg, pressure)
+        out = _tiretrac.fit_range_derivatives(self.model, self.params, self.laws, cols)
+        return {o: {i: np.asarray(x).reshape(shape) for i, x in d.items()} for o, d in out.items()}
 
 
 @dataclass(frozen=True)
@@ -182,6 +283,12 @@ class RangeFit:
         flipped = from_report(name, {"fx": res["fx"], "fy": res["fy"], "mz": res.get("mz")})
         return {k: np.asarray(flipped[k]) for k in res}
 
+    @property
+    def tire(self) -> RangeModel:
+        """The fitted tyre and laws as a :class:`RangeModel` (to evaluate, differentiate
+        or save without the fit's report)."""
+        return RangeModel(model=self.model, params=self.params, laws=self.laws, units=self.units)
+
     def evaluate(
         self,
         *,
@@ -194,16 +301,12 @@ class RangeFit:
         camber_deg: npt.ArrayLike | None = None,
         pressure: npt.ArrayLike | None = None,
     ) -> dict[str, np.ndarray]:
-        """The fitted tyre at any operating points, report frame and :attr:`units`:
-        ``sx`` [-], the slip angle ``alpha`` [rad] or ``alpha_deg``, ``fz``, ``v``, the
-        camber ``camber`` [rad] or ``camber_deg`` (default 0) and the inflation
-        ``pressure`` (default the nominal one), broadcast together like the inputs of
-        ``Model.evaluate``. Returns ``fx``, ``fy`` (and ``mz``) of the broadcast shape.
-        Raises ``TypeError`` for non-real inputs and the core's domain errors (naming the
-        model) for points outside it."""
-        cols, shape = _columns(sx, alpha, alpha_deg, fz, v, camber, camber_deg, pressure)
-        out = _tiretrac.fit_range_evaluate(self.model, self.params, self.laws, cols)
-        return {k: np.asarray(x).reshape(shape) for k, x in out.items()}
+        """The fitted tyre at any operating points: :meth:`RangeModel.evaluate` of
+        :attr:`tire`."""
+        return self.tire.evaluate(
+            sx=sx, alpha=alpha, alpha_deg=alpha_deg, fz=fz, v=v,
+            camber=camber, camber_deg=camber_deg, pressure=pressure,
+        )
 
     def derivatives(
         self,
@@ -217,16 +320,12 @@ class RangeFit:
         camber_deg: npt.ArrayLike | None = None,
         pressure: npt.ArrayLike | None = None,
     ) -> dict[str, dict[str, np.ndarray]]:
-        """The exact derivatives of ``fx``, ``fy`` (and ``mz``) with respect to ``sx``,
-        ``alpha`` [per rad], ``fz`` (through the laws' load dependence too), ``v``,
-        ``camber`` [per rad] and ``pressure``, at the points of :meth:`evaluate` (the same
-        inputs, broadcast): ``{"fx": {"sx": array, ..., "pressure": array}, ...}``. The
-        core's ``AnyModel::range_derivatives``: the model's dual-number derivatives
-        chained with those of the laws, of the camber's equivalent slip angle and of the
-        conicity force. Raises as :meth:`evaluate`."""
-        cols, shape = _columns(sx, alpha, alpha_deg, fz, v, camber, camber_deg, pressure)
-        out = _tiretrac.fit_range_derivatives(self.model, self.params, self.laws, cols)
-        return {o: {i: np.asarray(x).reshape(shape) for i, x in d.items()} for o, d in out.items()}
+        """The exact derivatives of the fitted tyre at any operating points:
+        :meth:`RangeModel.derivatives` of :attr:`tire`."""
+        return self.tire.derivatives(
+            sx=sx, alpha=alpha, alpha_deg=alpha_deg, fz=fz, v=v,
+            camber=camber, camber_deg=camber_deg, pressure=pressure,
+        )
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict: model, units, tyre (``params``), laws, the fitted
@@ -261,13 +360,9 @@ class RangeFit:
         ``--tire``, ``TireParams.from_file`` and :func:`tiretrac.load_tire` read, the
         model's name and the ``laws`` table, which :func:`tiretrac.units.load_laws` reads
         back exactly. Returns the path."""
-        from ..units import save_tire
-
         if comment is None:
             comment = f"{self.model} fitted over its operating range by tiretrac"
-        return save_tire(
-            self.params, path, self.units, model=self.model, comment=comment, laws=self.laws
-        )
+        return self.tire.save(path, comment=comment)
 
     def save(self, path: str | os.PathLike[str]) -> Path:
         """Write :meth:`to_dict` as JSON to ``path``; :meth:`load` reads it back (the
