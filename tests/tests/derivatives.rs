@@ -283,6 +283,77 @@ fn input_derivatives_equal_the_full_ones() {
     }
 }
 
+/// The derivatives with respect to a chosen list of parameters (`param_jacobian_of`, dual
+/// numbers of `N` components) are the full parameter derivatives' entries bit for bit,
+/// on a grid over the modes with zero slip, lock, driving and the wheel off the ground,
+/// for lists of 1, 4, 5 and 9 parameters in other orders, a repeated one included.
+#[test]
+fn selected_parameter_derivatives_equal_the_full_ones_bit_for_bit() {
+    use Param::*;
+    fn check<const N: usize>(model: &AnyModel, op: &OperatingPoint, params: [Param; N]) {
+        let full = model.derivatives(op).expect("all").params;
+        let some = model.param_jacobian_of(op, params).expect("selected");
+        for (j, p) in params.iter().enumerate() {
+            assert_eq!(
+                some.fx[j].to_bits(),
+                full.fx[*p].to_bits(),
+                "{} fx {p} {op:?}",
+                model.name()
+            );
+            assert_eq!(
+                some.fy[j].to_bits(),
+                full.fy[*p].to_bits(),
+                "{} fy {p} {op:?}",
+                model.name()
+            );
+            let (a, b) = (
+                some.mz.map(|m| m[j].to_bits()),
+                full.mz.map(|m| m[*p].to_bits()),
+            );
+            assert_eq!(a, b, "{} mz {p} {op:?}", model.name());
+        }
+    }
+    for tire in [TireParams::fr70_14(), other_tire()] {
+        for model in models(tire) {
+            for &sx in &[-0.6, -0.05, 0.0, 0.04, 0.3, 1.0] {
+                for &deg in &[-12.0, 0.0, 1.5, 10.0] {
+                    for &fz in &[0.0, 400.0, 1900.0] {
+                        let op = OperatingPoint::new(sx, f64::to_radians(deg), fz, 25.0);
+                        check(&model, &op, [StaticFriction]);
+                        check(
+                            &model,
+                            &op,
+                            [
+                                CorneringStiffness,
+                                ContactLength,
+                                BrakingStiffness,
+                                SpeedSensitivity,
+                            ],
+                        );
+                        check(
+                            &model,
+                            &op,
+                            [
+                                SlidingFrictionY,
+                                CarcassStiffnessX,
+                                StaticFriction,
+                                SlidingFrictionX,
+                                SlidingFrictionX,
+                            ],
+                        );
+                        check(&model, &op, Param::ALL);
+                    }
+                }
+            }
+            let outside = OperatingPoint::new(1.5, 0.0, 1000.0, 25.0);
+            assert_eq!(
+                model.param_jacobian_of(&outside, [StaticFriction]).err(),
+                model.derivatives(&outside).err()
+            );
+        }
+    }
+}
+
 #[test]
 fn domain_is_checked_like_evaluate() {
     for model in models(TireParams::fr70_14()) {

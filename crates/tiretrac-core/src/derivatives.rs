@@ -175,6 +175,19 @@ pub struct ParamJacobian {
     pub mz: Option<ParamGradient>,
 }
 
+/// `d(Fx, Fy, Mz)/d(parameter)` for `N` chosen tire parameters
+/// ([`param_jacobian_of`](AnyModel::param_jacobian_of)): entry `j` of each array is the
+/// derivative with respect to the `j`-th parameter of the list.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SelectedParamJacobian<const N: usize> {
+    /// Derivatives of `Fx`.
+    pub fx: [f64; N],
+    /// Derivatives of `Fy`.
+    pub fy: [f64; N],
+    /// Derivatives of `Mz`; `None` for a model without an aligning moment.
+    pub mz: Option<[f64; N]>,
+}
+
 /// All first derivatives of one evaluation.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Derivatives {
@@ -228,6 +241,23 @@ macro_rules! derivative_methods {
         /// As [`evaluate_with_input_derivatives`](Self::evaluate_with_input_derivatives).
         pub fn derivatives(&self, op: &OperatingPoint) -> Result<Derivatives, Error> {
             derivatives(self, op)
+        }
+
+        /// The derivatives of `Fx`, `Fy`, `Mz` with respect to the tire parameters
+        /// `params` only (checked like [`evaluate`](crate::TractionModel::evaluate)): the
+        /// dual numbers carry `N` derivatives instead of the 13 of
+        /// [`derivatives`](Self::derivatives), whose parameter entries these equal bit
+        /// for bit (each derivative component is computed on its own). A parameter
+        /// listed twice gets the same entries twice.
+        ///
+        /// # Errors
+        /// As [`evaluate_with_input_derivatives`](Self::evaluate_with_input_derivatives).
+        pub fn param_jacobian_of<const N: usize>(
+            &self,
+            op: &OperatingPoint,
+            params: [Param; N],
+        ) -> Result<SelectedParamJacobian<N>, Error> {
+            selected_param_jacobian(self, op, params)
         }
     };
 }
@@ -311,17 +341,7 @@ fn gradients<M: Kernel + TractionModel + ?Sized, const N: usize>(
     op.check(model.name())?;
     let data = model.tire().data();
     let tire = dual_tire::<N>(data, params.then_some(NI));
-    // At lock: the left-hand derivatives, just short of it (see the module documentation).
-    let shifted;
-    let op = if op.sx >= 1.0 {
-        shifted = OperatingPoint {
-            sx: 1.0 - LOCK_OFFSET,
-            ..*op
-        };
-        &shifted
-    } else {
-        op
-    };
+    let op = &short_of_lock(op);
     let mut f = if op.sx == 0.0 && op.alpha == 0.0 {
         // Zero slip: sx and alpha move the slip vector in different directions; one
         // pass each (see the module documentation).
@@ -356,15 +376,72 @@ fn gradients<M: Kernel + TractionModel + ?Sized, const N: usize>(
             }
         }
     }
+    finite_or_error(model.name(), f)
+}
+
+/// `op`, or at lock the point just short of it where the left-hand derivatives are
+/// taken (see the module documentation).
+#[inline]
+fn short_of_lock(op: &OperatingPoint) -> OperatingPoint {
+    if op.sx >= 1.0 {
+        OperatingPoint {
+            sx: 1.0 - LOCK_OFFSET,
+            ..*op
+        }
+    } else {
+        *op
+    }
+}
+
+/// `f`, or the error naming `model` when a derivative of a force or the moment is not
+/// finite.
+fn finite_or_error<const N: usize>(
+    model: &'static str,
+    f: Forces<[f64; N]>,
+) -> Result<Forces<[f64; N]>, Error> {
     let finite = |g: &[f64; N]| g.iter().all(|x| x.is_finite());
     if finite(&f.fx) && finite(&f.fy) && f.mz.as_ref().is_none_or(finite) {
         Ok(f)
     } else {
         Err(Error::OutOfDomain {
-            model: model.name(),
+            model,
             reason: DomainError::Undefined("a derivative is not finite at this operating point"),
         })
     }
+}
+
+/// The derivatives with respect to the parameters `params` (seeded at `0..N`, no input
+/// seeded), checked like [`evaluate`](crate::TractionModel::evaluate).
+fn selected_param_jacobian<M: Kernel + TractionModel + ?Sized, const N: usize>(
+    model: &M,
+    op: &OperatingPoint,
+    params: [Param; N],
+) -> Result<SelectedParamJacobian<N>, Error> {
+    op.check(model.name())?;
+    let data = model.tire().data();
+    let mut tire = dual_tire::<N>(data, None);
+    for (j, p) in params.iter().enumerate() {
+        // Every slot of a parameter listed more than once is seeded.
+        let mut x = p.get(&tire);
+        x.d[j] = 1.0;
+        p.set(&mut tire, x);
+    }
+    let op = short_of_lock(op);
+    let mut f = run(model, &op, &tire, [None; NI]);
+    if op.fz == 0.0 {
+        // Off the ground the forces are zero whatever the tyre.
+        f.fx = [0.0; N];
+        f.fy = [0.0; N];
+        if let Some(m) = f.mz.as_mut() {
+            *m = [0.0; N];
+        }
+    }
+    let f = finite_or_error(model.name(), f)?;
+    Ok(SelectedParamJacobian {
+        fx: f.fx,
+        fy: f.fy,
+        mz: f.mz,
+    })
 }
 
 fn input_gradient<const N: usize>(g: &[f64; N]) -> InputGradient {

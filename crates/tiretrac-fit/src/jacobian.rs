@@ -94,9 +94,10 @@ pub trait JacobianSource: Send + Sync + core::fmt::Debug {
 }
 
 /// Exact Jacobian: the derivatives of the model outputs with respect to the tire
-/// parameters from the core (`AnyModel::derivatives`, dual numbers),
-/// one evaluation per operating point for all parameters at once. `magnitudes` are not
-/// used.
+/// parameters from the core (`AnyModel::param_jacobian_of`, dual numbers seeded with the
+/// free parameters only: 4, 5, 6 or 9 components, the list padded with its first
+/// parameter; bit for bit the entries of `AnyModel::derivatives`), one evaluation per
+/// operating point for all parameters at once. `magnitudes` are not used.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct ExactDerivatives;
 
@@ -115,28 +116,49 @@ impl JacobianSource for ExactDerivatives {
     ) -> Result<(), FitError> {
         let _ = magnitudes;
         let model = eval.model(*tire)?;
-        let n = params.len();
-        let nc = eval.channels.len();
-        for (i, op) in eval.ops.iter().enumerate() {
-            let d = model.derivatives(op)?.params;
-            for (c, ch) in eval.channels.iter().enumerate() {
-                let g = match ch {
-                    Channel::Fx => Some(d.fx),
-                    Channel::Fy => Some(d.fy),
-                    Channel::Mz => d.mz,
-                }
-                .ok_or(FitError::ChannelNotDefined {
-                    model: model.name(),
-                    channel: ch.name(),
-                })?;
-                let row = (i * nc + c) * n;
-                for (j, p) in params.iter().enumerate() {
-                    jac[row + j] = g[*p];
-                }
-            }
+        match params.len() {
+            0 => Ok(()),
+            1..=4 => selected::<4>(&model, eval, params, jac),
+            5 => selected::<5>(&model, eval, params, jac),
+            6 => selected::<6>(&model, eval, params, jac),
+            _ => selected::<9>(&model, eval, params, jac),
         }
-        Ok(())
     }
+}
+
+/// [`ExactDerivatives`] with `N`-component dual numbers (`params.len() <= N`, at least 1).
+fn selected<const N: usize>(
+    model: &AnyModel,
+    eval: &Evaluation<'_>,
+    params: &[Param],
+    jac: &mut [f64],
+) -> Result<(), FitError> {
+    let n = params.len();
+    if n > N {
+        return Err(FitError::InvalidOption(format!(
+            "{n} parameters; the exact Jacobian takes at most {N}"
+        )));
+    }
+    let mut list = [params[0]; N];
+    list[..n].copy_from_slice(params);
+    let nc = eval.channels.len();
+    for (i, op) in eval.ops.iter().enumerate() {
+        let d = model.param_jacobian_of(op, list)?;
+        for (c, ch) in eval.channels.iter().enumerate() {
+            let g = match ch {
+                Channel::Fx => Some(d.fx),
+                Channel::Fy => Some(d.fy),
+                Channel::Mz => d.mz,
+            }
+            .ok_or(FitError::ChannelNotDefined {
+                model: model.name(),
+                channel: ch.name(),
+            })?;
+            let row = (i * nc + c) * n;
+            jac[row..row + n].copy_from_slice(&g[..n]);
+        }
+    }
+    Ok(())
 }
 
 /// Numerical Jacobian: central differences with a relative step,
