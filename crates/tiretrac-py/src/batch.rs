@@ -18,7 +18,7 @@ use rayon::prelude::*;
 use tiretrac_core::batch::{BatchSummary, Column, Inputs, Isa, OnInvalid, Outputs, BLOCK};
 use tiretrac_core::BatchError;
 
-use crate::engine::Kernel;
+use crate::engine::Formulation;
 use crate::error::IsaError;
 
 /// The names of the instruction sets this CPU and build run, from the narrowest to the
@@ -281,7 +281,7 @@ impl<'a> ColumnData<'a> {
 /// has; every kernel's results are bit-identical to `evaluate()`).
 #[inline]
 fn slices(
-    model: &Kernel,
+    model: &Formulation,
     inputs: &Inputs<'_>,
     out: &mut Outputs<'_>,
     on_invalid: OnInvalid,
@@ -324,7 +324,7 @@ fn parts(
 /// As [`TractionModel::evaluate_slices`](tiretrac_core::TractionModel::evaluate_slices) on the whole batch: under
 /// [`OnInvalid::Stop`] the first invalid point (lowest index) and its error.
 pub fn evaluate(
-    model: &Kernel,
+    model: &Formulation,
     inputs: &Inputs<'_>,
     mut out: Outputs<'_>,
     on_invalid: OnInvalid,
@@ -341,7 +341,7 @@ pub fn evaluate(
 
 /// Chunks of the batch over the current rayon pool of `threads` threads.
 fn parallel(
-    model: &Kernel,
+    model: &Formulation,
     inputs: &Inputs<'_>,
     out: Outputs<'_>,
     on_invalid: OnInvalid,

@@ -13,7 +13,7 @@ use tiretrac_core::derivatives::{Input, Param};
 use tiretrac_core::{AnyModel, Error, OperatingPoint, TractionModel};
 
 use crate::batch::{ColumnData, Executor, Threads};
-use crate::engine::Kernel;
+use crate::engine::Formulation;
 use crate::error::CoreError;
 use crate::inputs::ArrayInputs;
 
@@ -185,13 +185,13 @@ fn run(
 /// inputs that are not numbers; the core's domain error (a `ValueError` subclass naming
 /// the model and the flat index) at the first invalid point.
 pub fn derivatives<'py>(
-    model: &Kernel,
+    model: &Formulation,
     py: Python<'py>,
     args: [(&str, &Bound<'py, PyAny>); 4],
     wrt: Wrt,
     threads: Threads,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let Kernel::Closed(m) = model else {
+    let Formulation::Closed(m) = model else {
         return Err(PyTypeError::new_err(
             "derivatives are defined for the closed-form models of the registry, not for \
              the contact-patch engine",

@@ -1,6 +1,6 @@
 //! The contact-patch engine in Python: `tiretrac.Pressure` (the core's
 //! [`PressureDistribution`]), `tiretrac.ContactPatchModel` (a [`PyModel`] subclass on
-//! the core's [`ContactPatchModel`]) and `tiretrac.PressureError`; and [`Kernel`], what
+//! the core's [`ContactPatchModel`]) and `tiretrac.PressureError`; and [`Formulation`], what
 //! every `tiretrac.Model` holds: a closed-form model or a contact-patch model.
 
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -44,29 +44,29 @@ fn pressure_error(e: CorePressureError) -> PyErr {
 /// path) or a contact-patch model. Dispatches every trait method once.
 #[derive(Debug, Clone, PartialEq)]
 #[allow(clippy::large_enum_variant)] // held inline, cloned once per batch (a table is shared)
-pub enum Kernel {
+pub enum Formulation {
     /// A closed-form model of the registry.
     Closed(AnyModel),
     /// The general engine.
     ContactPatch(ContactPatchModel),
 }
 
-impl From<AnyModel> for Kernel {
+impl From<AnyModel> for Formulation {
     fn from(m: AnyModel) -> Self {
-        Kernel::Closed(m)
+        Formulation::Closed(m)
     }
 }
 
 macro_rules! on_kernel {
     ($k:expr, $m:ident => $e:expr) => {
         match $k {
-            Kernel::Closed($m) => $e,
-            Kernel::ContactPatch($m) => $e,
+            Formulation::Closed($m) => $e,
+            Formulation::ContactPatch($m) => $e,
         }
     };
 }
 
-impl TractionModel for Kernel {
+impl TractionModel for Formulation {
     fn name(&self) -> &'static str {
         on_kernel!(self, m => m.name())
     }
@@ -78,8 +78,8 @@ impl TractionModel for Kernel {
     }
     fn with_tire(&self, tire: TireParams) -> Self {
         match self {
-            Kernel::Closed(m) => Kernel::Closed(m.with_tire(tire)),
-            Kernel::ContactPatch(m) => Kernel::ContactPatch(m.with_tire(tire)),
+            Formulation::Closed(m) => Formulation::Closed(m.with_tire(tire)),
+            Formulation::ContactPatch(m) => Formulation::ContactPatch(m.with_tire(tire)),
         }
     }
     fn evaluate_unchecked(&self, op: &OperatingPoint, slip: &Slip) -> Result<Traction, Error> {
@@ -384,7 +384,7 @@ fn initializer(
         options.push((name, value.into_pyobject(py)?.into_any().unbind()));
     }
     Ok(
-        PyClassInitializer::from(PyModel::new(Kernel::ContactPatch(model), options))
+        PyClassInitializer::from(PyModel::new(Formulation::ContactPatch(model), options))
             .add_subclass(PyContactPatchModel),
     )
 }
@@ -486,7 +486,7 @@ impl PyContactPatchModel {
     fn pieces<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyDict>> {
         let py = slf.py();
         let d = PyDict::new(py);
-        if let Kernel::ContactPatch(m) = slf.as_super().get().core() {
+        if let Formulation::ContactPatch(m) = slf.as_super().get().core() {
             for (name, value) in piece_options(m.pieces()) {
                 d.set_item(name, value)?;
             }
@@ -518,7 +518,7 @@ impl PyContactPatchModel {
             .map(|p| p.clone_ref(py).into_bound(py))
             .ok_or_else(|| PyValueError::new_err("no pressure"))?;
         let cls = slf.get_type().into_any();
-        if let Kernel::ContactPatch(m) = base.core() {
+        if let Formulation::ContactPatch(m) = base.core() {
             if let Some(name) = m.preset_name() {
                 let name = PyString::new(py, name.as_str()).into_any();
                 let args = PyTuple::new(py, [name, tire, pressure])?;
@@ -537,8 +537,8 @@ impl PyContactPatchModel {
     #[getter]
     fn preset_name(slf: &Bound<'_, Self>) -> Option<&'static str> {
         match slf.as_super().get().core() {
-            Kernel::ContactPatch(m) => m.preset_name().map(ModelName::as_str),
-            Kernel::Closed(_) => None,
+            Formulation::ContactPatch(m) => m.preset_name().map(ModelName::as_str),
+            Formulation::Closed(_) => None,
         }
     }
 }

@@ -12,7 +12,7 @@ use pyo3::types::{PyDict, PyString, PyTuple};
 use tiretrac_core::batch::{Inputs, OnInvalid, Outputs};
 use tiretrac_core::{OperatingPoint, TractionModel};
 
-use crate::engine::Kernel;
+use crate::engine::Formulation;
 
 use crate::batch::{parse_isa, ColumnData, Executor, Threads};
 use crate::error::CoreError;
@@ -276,14 +276,14 @@ fn write<'py, T: numpy::Element>(
 /// safe to share between threads.
 #[pyclass(name = "Model", module = "tiretrac", subclass, frozen)]
 pub struct PyModel {
-    model: Kernel,
+    model: Formulation,
     /// Constructor options beyond the tire (name, value), for `repr` and pickling.
     options: Vec<(&'static str, Py<PyAny>)>,
 }
 
 impl PyModel {
     /// The base part of a model object.
-    pub fn new(model: impl Into<Kernel>, options: Vec<(&'static str, Py<PyAny>)>) -> Self {
+    pub fn new(model: impl Into<Formulation>, options: Vec<(&'static str, Py<PyAny>)>) -> Self {
         Self {
             model: model.into(),
             options,
@@ -291,7 +291,7 @@ impl PyModel {
     }
 
     /// The core's model.
-    pub fn core(&self) -> &Kernel {
+    pub fn core(&self) -> &Formulation {
         &self.model
     }
 
@@ -802,8 +802,8 @@ impl PyModel {
         let mut h = std::collections::hash_map::DefaultHasher::new();
         // Equal contact-patch models may differ in name (preset or built from pieces).
         match &self.model {
-            Kernel::ContactPatch(_) => tiretrac_core::ContactPatchModel::NAME.hash(&mut h),
-            Kernel::Closed(m) => m.name().hash(&mut h),
+            Formulation::ContactPatch(_) => tiretrac_core::ContactPatchModel::NAME.hash(&mut h),
+            Formulation::Closed(m) => m.name().hash(&mut h),
         }
         PyTireParams::from(*self.model.tire())
             .hash_value()

@@ -189,7 +189,7 @@ impl PyWheelStep {
 /// parameters.
 #[pyclass(name = "Wheel", module = "tiretrac")]
 pub struct PyWheel {
-    wheel: Wheel<crate::engine::Kernel>,
+    wheel: Wheel<crate::engine::Formulation>,
 }
 
 #[pymethods]
@@ -311,7 +311,7 @@ impl PySpinWheel {
             laws: laws.as_ref(),
             pressure,
         };
-        let crate::engine::Kernel::Closed(closed) = *model.core() else {
+        let crate::engine::Formulation::Closed(closed) = *model.core() else {
             return Err(PyValueError::new_err(
                 "SpinWheel needs a closed-form model (its slope comes from the model kernel)",
             ));
