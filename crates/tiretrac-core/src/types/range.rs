@@ -14,8 +14,7 @@
 //!   part that the pressure stiffens, the friction coefficients from the mean contact
 //!   pressure (and a first-order pressure term), the carcass rates from the inflation
 //!   pressure, the ply-steer, conicity and rolling-resistance offsets, and camber as its
-//!   equivalent slip
-//!   angle ([`RangeLaws::point`]);
+//!   equivalent slip angle ([`RangeLaws::point`]);
 //! * [`LoadScaling`], a power law `X(Fz) = X0 (Fz / Fz0)^n` for `L`, `Cs`, `Calpha`;
 //! * [`LoadTable`], piecewise-linear interpolation in `Fz` of measured `L`, `Cs`, `Calpha`.
 //!
@@ -301,8 +300,7 @@ impl RangeLaws<f64> {
     ///   friction law has no load term);
     /// * `e_K = 0.5` (the carcass rates, measured at 24 psi only, half membrane);
     /// * no ply steer, conicity or rolling resistance (the report's symmetric model
-    ///   tyre, whose tests measure no force at zero slip); the thin-disc camber thrust
-    ///   (`k_g = 1`).
+    ///   tyre); the thin-disc camber thrust (`k_g = 1`).
     ///
     /// These are estimates where the report's data were lost or never taken; the
     /// reasoning is in `docs/derivations/10-operating-range.md`.
