@@ -49,5 +49,5 @@ def main(max_rows: int, models: list[str]) -> None:
 
 
 if __name__ == "__main__":
-    rows = int(sys.argv[1]) if len(sys.argv) > 1 else 200_000
+    rows = int(sys.argv[1]) if len(sys.argv) > 1 else 50_000
     main(rows, sys.argv[2:] or list(tt.MODEL_NAMES))

@@ -150,7 +150,7 @@ pub struct RangeFitOptions {
     /// no group (fitted, without metrics of its own); `None`: one group.
     pub groups: Option<Vec<usize>>,
     /// Rows used by the optimiser at most (an even subsample of the rows; default
-    /// 200 000; 0: all). The metrics use every row.
+    /// 50 000; 0: all). The metrics use every row.
     pub max_rows: usize,
     /// Levenberg-Marquardt evaluations allowed per free parameter (default 100).
     pub patience: usize,
@@ -176,7 +176,7 @@ impl RangeFitOptions {
             camber: None,
             pressure: None,
             groups: None,
-            max_rows: 200_000,
+            max_rows: 50_000,
             patience: 100,
             start_from_reference: true,
             group_scaling: true,

@@ -354,3 +354,17 @@ def test_range_model_refuses_what_it_cannot_evaluate(fitted, tmp_path) -> None:
     with pytest.raises(tt.FitError, match="no 'model' key"):
         fitting.RangeModel.from_file(nameless)
     assert fitting.RangeModel.from_file(nameless, model="goodyear").model == "goodyear"
+
+
+def test_a_subsample_is_fitted_and_reported_every_row_is_scored(rig) -> None:
+    """``max_rows`` below the data: an even subsample (every k-th row) is fitted and
+    reported in ``rows_fitted``; the metrics still cover every row, and the fit is as
+    good as on all rows (within 5 % of the mean per-group nRMSE)."""
+    full = tt.fit(rig, "goodyear", operating_range=True)
+    part = tt.fit(rig, "goodyear", operating_range=True, max_rows=2000)
+    stride = -(-len(rig) // 2000)
+    assert part.rows == len(rig)
+    assert part.rows_fitted == len(range(0, len(rig), stride)) <= 2000
+    assert sum(g["rows"] for g in part.groups) == sum(g["rows"] for g in full.groups)
+    for ch in ("fx", "fy"):
+        assert part.mean_group_nrmse[ch] < 1.05 * full.mean_group_nrmse[ch]

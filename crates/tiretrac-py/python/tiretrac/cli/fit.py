@@ -197,7 +197,7 @@ def add_fit(subparsers: Any) -> None:
     p.add_argument(
         "--max-rows",
         type=int,
-        default=200_000,
+        default=50_000,
         help="with --operating-range: rows the optimiser uses at most, an even subsample "
         "(0: all; the metrics use every row) (default: %(default)s)",
     )

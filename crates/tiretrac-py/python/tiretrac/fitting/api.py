@@ -212,7 +212,7 @@ def fit(
     operating_range: bool = False,
     laws: Mapping[str, float] | None = None,
     radius: float | None = None,
-    max_rows: int = 200_000,
+    max_rows: int = 50_000,
 ) -> FitResult | GroupedFit | Comparison | RangeFit:
     """Fit ``model`` (a registry or report name; ``"all"``: every model, ranked) to
     ``data``.

@@ -519,7 +519,7 @@ def fit_operating_range(
     initial: TireParams | None = None,
     laws: Mapping[str, float] | None = None,
     radius: float | None = None,
-    max_rows: int = 200_000,
+    max_rows: int = 50_000,
     relative_gap: float = 0.05,
     group_scaling: bool = True,
 ) -> RangeFit:
