@@ -24,37 +24,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "crates/tiretrac-py/tests"))
 import mf61  # noqa: E402
+from mf61 import figures, rig_data  # noqa: E402
 
 import tiretrac as tt  # noqa: E402
-from tiretrac import fitting  # noqa: E402
-
-LEVELS = ("load_level", "pressure_level", "camber_level")
-
-
-def rig_data(c: dict[str, np.ndarray], rows: np.ndarray) -> fitting.FitData:
-    return fitting.from_arrays(
-        sx=c["kappa"][rows], alpha=c["alpha"][rows], fz=c["fz"][rows], v=c["v"][rows],
-        fx=c["fx"][rows], fy=c["fy"][rows], camber=c["camber"][rows],
-        pressure=c["pressure"][rows], convention="iso8855",
-    )
-
-
-def figures(fit, c: dict[str, np.ndarray], rows: np.ndarray) -> dict[str, float]:
-    """Mean over the groups among ``rows`` of cornering ``Fy`` and drive/brake ``Fx``,
-    ``Fy`` nRMSE."""
-    data = rig_data(c, rows)
-    pred = fit.predict(data)
-    keys = np.stack([c[k][rows] for k in LEVELS], axis=1)
-    sweep = c["sweep"][rows]
-    out: dict[str, list[float]] = {"corner fy": [], "combined fx": [], "combined fy": []}
-    for key in np.unique(keys, axis=0):
-        g = np.all(keys == key, axis=1)
-        for name, kind, ch in (("corner fy", 0, "fy"), ("combined fx", 1, "fx"),
-                               ("combined fy", 1, "fy")):
-            m = g & (sweep == kind)
-            y = data.channel(ch)[m]
-            out[name].append(float(np.sqrt(np.mean((pred[ch][m] - y) ** 2)) / np.ptp(y)))
-    return {k: float(np.mean(v)) for k, v in out.items()}
 
 
 def row(label: str, d: dict[str, float]) -> str:

@@ -12,10 +12,16 @@ coefficients that the forces use are copied; their names are the file's.
 
 Frame: ISO 8855 / TYDEX W as in the file (``kappa`` positive driving, ``Fy`` negative for a
 positive slip angle, ``Fy`` negative for a positive inclination angle). Load rig data in
-this frame with ``convention="iso8855"``.
+this frame with ``convention="iso8855"`` (:func:`rig_data`).
+
+:func:`figures` scores a fit on the programme as a whole test programme is judged: per
+load x pressure x camber group the nRMSE (RMSE over the group's measured range) of
+cornering ``Fy`` and of drive/brake ``Fx``, ``Fy``, averaged over the groups.
 """
 
 from __future__ import annotations
+
+from typing import Any
 
 import numpy as np
 
@@ -184,3 +190,38 @@ def programme(
     for k, x in (("fx", fx), ("fy", fy)):
         out[k] = x + noise * np.ptp(x) * rng.standard_normal(x.shape)
     return out
+
+
+#: The columns that name a row's load, pressure and camber level.
+LEVELS = ("load_level", "pressure_level", "camber_level")
+
+
+def rig_data(c: dict[str, np.ndarray], rows: np.ndarray) -> Any:
+    """Rows ``rows`` of the programme ``c`` as a user's ISO-frame rig file
+    (``tiretrac.fitting.FitData``)."""
+    from tiretrac import fitting
+
+    return fitting.from_arrays(
+        sx=c["kappa"][rows], alpha=c["alpha"][rows], fz=c["fz"][rows], v=c["v"][rows],
+        fx=c["fx"][rows], fy=c["fy"][rows], camber=c["camber"][rows],
+        pressure=c["pressure"][rows], convention="iso8855",
+    )
+
+
+def figures(fit: Any, c: dict[str, np.ndarray], rows: np.ndarray) -> dict[str, float]:
+    """Mean over the groups among ``rows`` of the nRMSE of ``fit.predict`` for cornering
+    ``Fy`` (``"corner fy"``) and drive/brake ``Fx``, ``Fy`` (``"combined fx"``,
+    ``"combined fy"``)."""
+    data = rig_data(c, rows)
+    pred = fit.predict(data)
+    keys = np.stack([c[k][rows] for k in LEVELS], axis=1)
+    sweep = c["sweep"][rows]
+    out: dict[str, list[float]] = {"corner fy": [], "combined fx": [], "combined fy": []}
+    for key in np.unique(keys, axis=0):
+        g = np.all(keys == key, axis=1)
+        for name, kind, ch in (("corner fy", 0, "fy"), ("combined fx", 1, "fx"),
+                               ("combined fy", 1, "fy")):
+            m = g & (sweep == kind)
+            y = data.channel(ch)[m]
+            out[name].append(float(np.sqrt(np.mean((pred[ch][m] - y) ** 2)) / np.ptp(y)))
+    return {k: float(np.mean(v)) for k, v in out.items()}

@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 
 import tiretrac as tt
-from tiretrac import fitting
 
 
 def test_mf61_slopes_and_offsets_are_those_its_coefficients_define() -> None:
@@ -33,29 +32,17 @@ def test_mf61_slopes_and_offsets_are_those_its_coefficients_define() -> None:
     assert dfy == pytest.approx(ky * (1.0 + math.tan(a0) ** 2), rel=1e-6)
 
 
-LEVELS = ("load_level", "pressure_level", "camber_level")
-
-
 @pytest.fixture(scope="module")
 def columns() -> dict[str, np.ndarray]:
     return mf61.programme(alpha_points=61, slip_points=41, seed=5)
 
 
-def rig_data(c: dict[str, np.ndarray], rows: np.ndarray) -> fitting.FitData:
-    """Rows ``rows`` of the programme ``c`` as a user's ISO-frame rig file."""
-    return fitting.from_arrays(
-        sx=c["kappa"][rows], alpha=c["alpha"][rows], fz=c["fz"][rows], v=c["v"][rows],
-        fx=c["fx"][rows], fy=c["fy"][rows], camber=c["camber"][rows],
-        pressure=c["pressure"][rows], convention="iso8855",
-    )
-
-
 def mean_group_nrmse(fit, c, rows) -> dict[str, float]:
     """Mean over the programme's load x pressure x camber groups among ``rows`` of the
     prediction's RMSE over the group's measured range, per force."""
-    data = rig_data(c, rows)
+    data = mf61.rig_data(c, rows)
     pred = fit.predict(data)
-    keys = np.stack([c[k][rows] for k in LEVELS], axis=1)
+    keys = np.stack([c[k][rows] for k in mf61.LEVELS], axis=1)
     out = {}
     for ch in ("fx", "fy"):
         y, e = data.channel(ch), []
@@ -71,7 +58,7 @@ def test_rolling_resistance_takes_up_the_longitudinal_offset(columns) -> None:
     the fit returns a negative rolling resistance, and freeing it lowers the mean
     per-group ``fx`` nRMSE by more than a tenth (measured 0.023 against 0.028 for
     HSRI-NBS-II) and leaves ``fy`` within 2 %."""
-    data = rig_data(columns, np.arange(len(columns["fx"])))
+    data = mf61.rig_data(columns, np.arange(len(columns["fx"])))
     free = tt.fit(data, "hsri_nbs_2", operating_range=True)
     held = tt.fit(data, "hsri_nbs_2", operating_range=True, fix={"rolling_resistance": 0.0})
     assert "rolling_resistance" in free.free
@@ -88,8 +75,22 @@ def test_prediction_of_the_third_pressure(columns) -> None:
     mean per-group nRMSE of both forces (measured 1.14x for fx, 0.94x for fy)."""
     mid = columns["pressure_level"] == 1
     train, held = np.flatnonzero(~mid), np.flatnonzero(mid)
-    f = tt.fit(rig_data(columns, train), "hsri_nbs_2", operating_range=True)
+    f = tt.fit(mf61.rig_data(columns, train), "hsri_nbs_2", operating_range=True)
     inside = mean_group_nrmse(f, columns, train)
     outside = mean_group_nrmse(f, columns, held)
     for ch in ("fx", "fy"):
         assert outside[ch] <= 1.25 * inside[ch], (ch, inside, outside)
+
+
+def test_the_best_model_meets_the_magic_formula_file_s_figures(columns) -> None:
+    """Sakai fitted to the whole programme (one parameter set, at most 15 free) meets
+    the figures of a published MF 6.1 file on its own data: mean per-group nRMSE of
+    cornering ``Fy`` at most 0.020, drive/brake ``Fx`` 0.029 and ``Fy`` 0.053 (measured
+    0.0167, 0.0245, 0.0498 on this programme)."""
+    rows = np.arange(len(columns["fx"]))
+    f = tt.fit(mf61.rig_data(columns, rows), "sakai", operating_range=True)
+    got = mf61.figures(f, columns, rows)
+    assert len(f.free) <= 15
+    assert got["corner fy"] <= 0.020, got
+    assert got["combined fx"] <= 0.029, got
+    assert got["combined fy"] <= 0.053, got

@@ -109,7 +109,7 @@ class RangeModel:
     reference condition (``laws["reference_load"]``, ``laws["nominal_pressure"]``,
     zero camber), the 15 law parameters ``laws`` (:data:`LAW_PARAMETERS`) and the
     registry name ``model``, in the unit system ``units``. What a fit
-    (:attr:`RangeFit.tire`) or a tyre file with a ``laws`` table (:meth:`from_file`)
+    (a :class:`RangeFit` is one) or a tyre file with a ``laws`` table (:meth:`from_file`)
     describes, evaluated over arrays at any load, pressure and camber.
 
     Raises ``FitError`` for an unknown model, and the core's ``ParameterError`` for
@@ -131,7 +131,7 @@ class RangeModel:
     @staticmethod
     def from_file(path: str | os.PathLike[str], model: str | None = None) -> RangeModel:
         """The tyre of tyre file ``path`` with its ``laws`` table (as written by
-        :meth:`RangeFit.save_tire` or :meth:`save`), for ``model`` (default: the file's
+        :meth:`save_tire`), for ``model`` (default: the file's
         ``model`` key). Raises ``OSError``/``ValueError`` as
         :func:`tiretrac.units.load_tire`, and ``FitError`` for a file without laws or
         without a model."""
@@ -146,7 +146,7 @@ class RangeModel:
             model = name
         return RangeModel(model=model, params=params, laws=laws, units=units)
 
-    def save(self, path: str | os.PathLike[str], *, comment: str | None = None) -> Path:
+    def save_tire(self, path: str | os.PathLike[str], *, comment: str | None = None) -> Path:
         """Write the tyre file (TOML by ``.toml``, else JSON) that :meth:`from_file`,
         ``--tire`` (the tyre at the reference condition) and
         :func:`tiretrac.units.load_laws` read back exactly. Returns the path."""
@@ -204,9 +204,11 @@ class RangeModel:
         return {o: {i: np.asarray(x).reshape(shape) for i, x in d.items()} for o, d in out.items()}
 
 
-@dataclass(frozen=True)
-class RangeFit:
-    """One tyre fitted over its operating range (:func:`fit_operating_range`).
+@dataclass(frozen=True, kw_only=True)
+class RangeFit(RangeModel):
+    """One tyre fitted over its operating range (:func:`fit_operating_range`): the
+    :class:`RangeModel` of the fitted tyre and laws (its ``evaluate``, ``derivatives``,
+    ``save_tire``) with the fit's report.
 
     - ``model``: registry name; ``params``: the tyre at the reference condition
       (``laws["reference_load"]``, ``laws["nominal_pressure"]``, zero camber);
@@ -226,9 +228,6 @@ class RangeFit:
       (``FitData.levels`` per held variable); ``data``: the fitted data.
     """
 
-    model: str
-    params: TireParams
-    laws: dict[str, float]
     free: list[str]
     values: dict[str, float]
     stderr: dict[str, float | None]
@@ -245,7 +244,6 @@ class RangeFit:
     evaluations: int
     converged: bool
     termination: str
-    units: UnitSystem = UnitSystem.SI
     levels: dict[str, Any] = field(default_factory=dict)
     data: FitData | None = field(default=None, repr=False, compare=False)
 
@@ -285,47 +283,9 @@ class RangeFit:
 
     @property
     def tire(self) -> RangeModel:
-        """The fitted tyre and laws as a :class:`RangeModel` (to evaluate, differentiate
-        or save without the fit's report)."""
+        """The fitted tyre and laws alone, as a :class:`RangeModel` (a fit is one: its
+        :meth:`evaluate`, :meth:`derivatives` and :meth:`save_tire` are those)."""
         return RangeModel(model=self.model, params=self.params, laws=self.laws, units=self.units)
-
-    def evaluate(
-        self,
-        *,
-        sx: npt.ArrayLike,
-        alpha: npt.ArrayLike | None = None,
-        alpha_deg: npt.ArrayLike | None = None,
-        fz: npt.ArrayLike,
-        v: npt.ArrayLike,
-        camber: npt.ArrayLike | None = None,
-        camber_deg: npt.ArrayLike | None = None,
-        pressure: npt.ArrayLike | None = None,
-    ) -> dict[str, np.ndarray]:
-        """The fitted tyre at any operating points: :meth:`RangeModel.evaluate` of
-        :attr:`tire`."""
-        return self.tire.evaluate(
-            sx=sx, alpha=alpha, alpha_deg=alpha_deg, fz=fz, v=v,
-            camber=camber, camber_deg=camber_deg, pressure=pressure,
-        )
-
-    def derivatives(
-        self,
-        *,
-        sx: npt.ArrayLike,
-        alpha: npt.ArrayLike | None = None,
-        alpha_deg: npt.ArrayLike | None = None,
-        fz: npt.ArrayLike,
-        v: npt.ArrayLike,
-        camber: npt.ArrayLike | None = None,
-        camber_deg: npt.ArrayLike | None = None,
-        pressure: npt.ArrayLike | None = None,
-    ) -> dict[str, dict[str, np.ndarray]]:
-        """The exact derivatives of the fitted tyre at any operating points:
-        :meth:`RangeModel.derivatives` of :attr:`tire`."""
-        return self.tire.derivatives(
-            sx=sx, alpha=alpha, alpha_deg=alpha_deg, fz=fz, v=v,
-            camber=camber, camber_deg=camber_deg, pressure=pressure,
-        )
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready dict: model, units, tyre (``params``), laws, the fitted
@@ -362,7 +322,7 @@ class RangeFit:
         back exactly. Returns the path."""
         if comment is None:
             comment = f"{self.model} fitted over its operating range by tiretrac"
-        return self.tire.save(path, comment=comment)
+        return super().save_tire(path, comment=comment)
 
     def save(self, path: str | os.PathLike[str]) -> Path:
         """Write :meth:`to_dict` as JSON to ``path``; :meth:`load` reads it back (the
