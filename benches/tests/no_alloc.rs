@@ -58,6 +58,17 @@ fn core_evaluation_does_not_allocate() {
     );
     let mut mode = vec![0u8; n];
     let mut aos = vec![Traction::no_contact(false); n];
+    // Through the operating-range laws: with camber and pressures, some points invalid.
+    let laws = tiretrac_core::types::range::RangeLaws::fr70_14();
+    let ranged_ops: Vec<OperatingPoint> = ops
+        .iter()
+        .enumerate()
+        .map(|(i, op)| {
+            op.with_camber(0.001 * (i % 40) as f64)
+                .with_pressure(Some(20.0 + (i % 9) as f64))
+        })
+        .collect();
+    let mut ranged = vec![Ok(Traction::no_contact(false)); n];
     let models: Vec<AnyModel> = MODEL_NAMES
         .iter()
         .filter_map(|name| AnyModel::from_name(name, TireParams::fr70_14()))
@@ -73,6 +84,8 @@ fn core_evaluation_does_not_allocate() {
             }
         }
         let _ = m.evaluate_into(&ops, &mut aos);
+        let _ = m.evaluate_ranged_into(&laws, &ranged_ops, &mut ranged);
+        let _ = Generic(*m).evaluate_ranged_into(&laws, &ranged_ops, &mut ranged);
         let inputs = Inputs {
             sx: Column::Slice(&sx),
             alpha: Column::Slice(&alpha),

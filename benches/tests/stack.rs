@@ -8,7 +8,8 @@
 use tiretrac_benches::overflowing_tire;
 use tiretrac_core::batch::{Column, Inputs, OnInvalid, Outputs, STACK_BUDGET};
 use tiretrac_core::{
-    batch::Isa, AnyModel, Goodyear, Pressure, TireParams, TractionModel, MODEL_NAMES,
+    batch::Isa, AnyModel, Goodyear, OperatingPoint, Pressure, TireParams, TractionModel,
+    MODEL_NAMES,
 };
 
 /// Every model of the registry on `tire`, Goodyear also with uniform pressure.
@@ -62,6 +63,27 @@ fn every_call() -> usize {
                     }
                 }
             }
+            // Through the operating-range laws (one tyre per lane), camber and pressure.
+            let laws = tiretrac_core::types::range::RangeLaws::fr70_14();
+            let ops: Vec<OperatingPoint> = (0..n)
+                .map(|i| {
+                    OperatingPoint::new(sx[i], alpha[i], fz[i], 20.0)
+                        .with_camber(0.03)
+                        .with_pressure(Some(26.0))
+                })
+                .collect();
+            let mut ranged = vec![
+                Err(tiretrac_core::Error::InvalidParameter {
+                    field: "unset",
+                    value: 0.0,
+                    requirement: "",
+                });
+                n
+            ];
+            assert!(m.evaluate_ranged_into(&laws, &ops, &mut ranged).is_ok());
+            assert!(ranged.iter().any(Result::is_err));
+            assert!(tire != TireParams::fr70_14() || ranged.iter().any(Result::is_ok));
+            calls += 1;
         }
     }
     calls

@@ -44,6 +44,8 @@ const IMPLS: &[&str] = &[
     "lanes16_mz",
     "lanes4_mz",
     "lanes8_mz",
+    "ranged",
+    "ranged_points",
 ];
 
 /// Whether `imp` is wired for `model` (the floor and the concrete type exist for
@@ -137,6 +139,23 @@ fn main() -> ExitCode {
         }
         "traction_into" => {
             let _ = any.evaluate_into(ops, &mut out);
+        }
+        // Through the FR70-14's operating-range laws at 0.02 rad camber and 26 psi:
+        // the lane kernel with one tyre per lane, and the point-by-point default of a
+        // model type outside the registry (both include the mapping of the points).
+        "ranged" | "ranged_points" => {
+            let laws = tiretrac_core::types::range::RangeLaws::fr70_14();
+            let ranged: Vec<OperatingPoint> = ops
+                .iter()
+                .map(|op| op.with_camber(0.02).with_pressure(Some(26.0)))
+                .collect();
+            let mut results = vec![Ok(Traction::no_contact(false)); n];
+            let _ = if what == "ranged" {
+                any.evaluate_ranged_into(&laws, &ranged, &mut results)
+            } else {
+                Generic(any).evaluate_ranged_into(&laws, &ranged, &mut results)
+            };
+            black_box(&results);
         }
         "floor_sin_cos" => Floor::new(&tire).run_sin_cos(
             &soa.sx, &soa.alpha, &soa.fz, &soa.v, &mut fx, &mut fy, &mut al,

@@ -653,12 +653,7 @@ mod range_tests {
     /// stiffness.
     #[test]
     fn range_derivatives_are_central_differences() {
-        let mut laws = RangeLaws::fr70_14_si();
-        laws.ply_steer = 0.003;
-        laws.camber_thrust_factor = 1.7;
-        laws.friction_pressure_slope = 0.2;
-        laws.conicity = 0.01;
-        laws.rolling_resistance = 0.012;
+        let laws = RangeLaws::fr70_14_si_with_every_term();
         let base = TireParams::fr70_14_si();
         let p0 = laws.nominal_pressure;
         let points = [

@@ -52,6 +52,7 @@
 //! provided for every [`TractionModel`](crate::TractionModel).
 
 pub mod lanes;
+pub(crate) mod ranged;
 #[cfg(feature = "simd")]
 pub mod simd;
 
@@ -910,6 +911,19 @@ pub(crate) trait PointKernel {
     /// [`TractionModel::evaluate_unchecked`](crate::TractionModel::evaluate_unchecked).
     fn point_evaluate_unchecked(&self, op: &OperatingPoint, slip: &Slip)
         -> Result<Traction, Error>;
+}
+
+/// [`BatchError::LengthMismatch`] unless `out` has one slot per point of `ops` (the
+/// batch through the operating-range laws).
+pub(crate) fn check_ranged_lengths<T>(ops: &[OperatingPoint], out: &[T]) -> Result<(), BatchError> {
+    if ops.len() == out.len() {
+        Ok(())
+    } else {
+        Err(BatchError::LengthMismatch {
+            inputs: ops.len(),
+            outputs: out.len(),
+        })
+    }
 }
 
 /// The slice API of a model with a generic kernel (every contact model): the kernel

@@ -12,6 +12,7 @@ use crate::types::error::{overflow, BatchError, DomainError, Error};
 use crate::types::operating::{in_domain_with_contact, OperatingPoint};
 use crate::types::params::{TireParams, TireValues};
 use crate::types::patch::{PatchPoint, Region};
+use crate::types::range::RangeLaws;
 use crate::types::slip::Slip;
 use crate::types::traction::Traction;
 
@@ -205,6 +206,44 @@ pub trait TractionModel {
         let _ = isa;
         batch::evaluate_slices_scalar(self, inputs, out, on_invalid)
     }
+
+    /// This model (its tyre the one at the laws' reference condition) at every point of
+    /// `ops` through the operating-range laws `laws`, into `out`: each slot the result of
+    /// [`RangeLaws::point`], the model at that point's tyre and
+    /// [`RangedPoint::finish`](crate::types::range::RangedPoint::finish),
+    /// or that point's error. By default point by point; the contact models of the
+    /// registry run the contact kernel on several points at a time, one tyre per lane
+    /// (AVX2 where the CPU has it), with the same values bit for bit. No allocation.
+    ///
+    /// # Errors
+    /// [`BatchError::LengthMismatch`] when `out` and `ops` differ in length (nothing is
+    /// written).
+    fn evaluate_ranged_into(
+        &self,
+        laws: &RangeLaws,
+        ops: &[OperatingPoint],
+        out: &mut [Result<Traction, Error>],
+    ) -> Result<(), BatchError>
+    where
+        Self: Sized,
+    {
+        batch::check_ranged_lengths(ops, out)?;
+        for (op, slot) in ops.iter().zip(out.iter_mut()) {
+            *slot = ranged_point(self, laws, op);
+        }
+        Ok(())
+    }
+}
+
+/// `model` at `op` through `laws`, point by point (the reference of
+/// [`TractionModel::evaluate_ranged_into`]).
+pub(crate) fn ranged_point<M: TractionModel>(
+    model: &M,
+    laws: &RangeLaws,
+    op: &OperatingPoint,
+) -> Result<Traction, Error> {
+    let p = laws.point(model.tire(), op, model.name())?;
+    Ok(p.finish(model.with_tire(p.tire).evaluate(&p.op)?))
 }
 
 /// A [`ContactModel`] `M` for one tire: the tire parameters and the model's pieces
@@ -413,6 +452,17 @@ impl<M: ContactModel> TractionModel for ClosedForm<M> {
         isa: Isa,
     ) -> Result<BatchSummary, BatchError> {
         batch::evaluate_slices_kernel(self, inputs, out, on_invalid, isa)
+    }
+
+    fn evaluate_ranged_into(
+        &self,
+        laws: &RangeLaws,
+        ops: &[OperatingPoint],
+        out: &mut [Result<Traction, Error>],
+    ) -> Result<(), BatchError> {
+        batch::check_ranged_lengths(ops, out)?;
+        batch::ranged::evaluate_ranged(self, laws, ops, out, |op| ranged_point(self, laws, op));
+        Ok(())
     }
 
     fn field_unchecked(

@@ -338,6 +338,16 @@ macro_rules! model_registry {
                     $(AnyModel::$variant(m) => $crate::TractionModel::evaluate_slices_with(m, inputs, out, on_invalid, isa),)*
                 }
             }
+            fn evaluate_ranged_into(
+                &self,
+                laws: &$crate::types::range::RangeLaws,
+                ops: &[$crate::OperatingPoint],
+                out: &mut [::core::result::Result<$crate::Traction, $crate::Error>],
+            ) -> ::core::result::Result<(), $crate::BatchError> {
+                match self {
+                    $(AnyModel::$variant(m) => $crate::TractionModel::evaluate_ranged_into(m, laws, ops, out),)*
+                }
+            }
             fn evaluate_unchecked(
                 &self,
                 op: &$crate::OperatingPoint,

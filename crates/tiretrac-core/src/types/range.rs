@@ -492,6 +492,21 @@ impl RangeLaws<f64> {
     }
 }
 
+#[cfg(test)]
+impl RangeLaws {
+    /// The SI FR70-14 laws with every offset, a camber factor and a pressure slope (the
+    /// tests of what the laws reach).
+    pub(crate) fn fr70_14_si_with_every_term() -> Self {
+        let mut laws = RangeLaws::fr70_14_si();
+        laws.ply_steer = 0.003;
+        laws.camber_thrust_factor = 1.7;
+        laws.friction_pressure_slope = 0.2;
+        laws.conicity = 0.01;
+        laws.rolling_resistance = 0.012;
+        laws
+    }
+}
+
 /// `"within min..max"` for a parameter's range.
 const fn range_text(p: &LawParameter) -> &'static str {
     if p.min == 0.0 && p.max == 10.0 {
