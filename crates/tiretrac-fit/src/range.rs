@@ -321,12 +321,24 @@ pub fn evaluate_range(
     if nc == 0 {
         return Ok(());
     }
-    out.par_chunks_mut(nc * 256)
-        .zip(ops.par_chunks(256))
+    // Points per parallel task (their results on the stack).
+    const CHUNK: usize = 256;
+    let reference = model.build(*tire);
+    out.par_chunks_mut(nc * CHUNK)
+        .zip(ops.par_chunks(CHUNK))
         .try_for_each(|(out, ops)| {
-            for (o, op) in out.chunks_mut(nc).zip(ops) {
-                let p = laws.point(tire, op, model.as_str())?;
-                let t = p.finish(model.build(p.tire).evaluate(&p.op)?);
+            // The core's batch through the laws: the contact kernel on several points
+            // at a time, each point its own tyre (it writes every slot).
+            let mut results = [Err(tiretrac_core::Error::OutOfDomain {
+                model: model.as_str(),
+                reason: tiretrac_core::DomainError::NonFinite("sx"),
+            }); CHUNK];
+            let results = &mut results[..ops.len()];
+            reference
+                .evaluate_ranged_into(laws, ops, results)
+                .map_err(|e| FitError::InvalidOption(e.to_string()))?;
+            for (o, r) in out.chunks_mut(nc).zip(results.iter()) {
+                let t = (*r)?;
                 for (slot, ch) in o.iter_mut().zip(channels) {
                     *slot = ch.of(&t).ok_or(FitError::ChannelNotDefined {
                         model: model.as_str(),

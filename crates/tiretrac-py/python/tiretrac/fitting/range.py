@@ -171,9 +171,10 @@ class RangeModel:
         ``camber`` [rad] or ``camber_deg`` (default 0) and the inflation ``pressure``
         (default the nominal one), broadcast together like the inputs of
         ``Model.evaluate``. Returns ``fx``, ``fy`` (and ``mz``) of the broadcast shape.
-        Each point is evaluated through the laws one at a time (the core's
-        ``RangeLaws::point``: its own tyre), in parallel over rayon's pool with the GIL
-        released, not by the slice API's lane kernels. Raises ``TypeError`` for
+        Each point has its own tyre through the laws (the core's ``RangeLaws::point``);
+        the core's ``TractionModel::evaluate_ranged_into`` runs the contact kernel on
+        eight points at a time, one tyre per lane (AVX2 where the CPU has it), in
+        parallel over rayon's pool with the GIL released. Raises ``TypeError`` for
         non-real inputs and the core's domain errors (naming the model) for points
         outside it."""
         cols, shape = _columns(sx, alpha, alpha_deg, fz, v, camber, camber_deg, pressure)
