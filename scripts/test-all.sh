@@ -42,7 +42,15 @@ step "crates: cargo publish --dry-run of the publishable crates (tiretrac-core, 
 # Remove those extractions first; crates.io's own (`index.crates.io-*`) are left alone.
 rm -rf "${CARGO_HOME:-$HOME/.cargo}"/registry/src/-*/tiretrac-core-* \
        "${CARGO_HOME:-$HOME/.cargo}"/registry/src/-*/tiretrac-fit-*
-cargo publish --dry-run --workspace --allow-dirty --quiet
+# For the same reason (a registry crate of a given version is taken to be immutable) the
+# verification would link an earlier build of tiretrac-core 0.1.0 left in the target
+# directory (seen: a method added since "not found"). The check builds in a target
+# directory of its own, from which our two crates' artifacts are removed first; their
+# dependencies stay built there.
+publish_target=target/publish-check
+rm -rf "$publish_target"/debug/.fingerprint/tiretrac-* "$publish_target"/debug/deps/*tiretrac_* \
+       "$publish_target"/debug/build/tiretrac-*
+CARGO_TARGET_DIR=$publish_target cargo publish --dry-run --workspace --allow-dirty --quiet
 
 step "simulator examples (release): quarter car stops for every model at 1000 and 3000 N m (20 ms steps within 3 % of 1 ms), drives off at 300 N m without an Fx sign change, single-track step steer"
 cargo build --release -p tiretrac-core --examples
