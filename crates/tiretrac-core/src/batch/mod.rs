@@ -913,16 +913,13 @@ pub(crate) trait PointKernel {
         -> Result<Traction, Error>;
 }
 
-/// [`BatchError::LengthMismatch`] unless `out` has one slot per point of `ops` (the
-/// batch through the operating-range laws).
-pub(crate) fn check_ranged_lengths<T>(ops: &[OperatingPoint], out: &[T]) -> Result<(), BatchError> {
-    if ops.len() == out.len() {
+/// [`BatchError::LengthMismatch`] unless a batch of `inputs` points has `outputs` slots:
+/// the check of every call that fills a caller-given slice of results.
+pub(crate) fn length_check(inputs: usize, outputs: usize) -> Result<(), BatchError> {
+    if inputs == outputs {
         Ok(())
     } else {
-        Err(BatchError::LengthMismatch {
-            inputs: ops.len(),
-            outputs: out.len(),
-        })
+        Err(BatchError::LengthMismatch { inputs, outputs })
     }
 }
 

@@ -155,12 +155,7 @@ pub trait TractionModel {
         ops: &[OperatingPoint],
         out: &mut [Traction],
     ) -> Result<(), BatchError> {
-        if ops.len() != out.len() {
-            return Err(BatchError::LengthMismatch {
-                inputs: ops.len(),
-                outputs: out.len(),
-            });
-        }
+        batch::length_check(ops.len(), out.len())?;
         for (index, (op, slot)) in ops.iter().zip(out.iter_mut()).enumerate() {
             *slot = self
                 .evaluate(op)
@@ -227,7 +222,7 @@ pub trait TractionModel {
     where
         Self: Sized,
     {
-        batch::check_ranged_lengths(ops, out)?;
+        batch::length_check(ops.len(), out.len())?;
         for (op, slot) in ops.iter().zip(out.iter_mut()) {
             *slot = ranged_point(self, laws, op);
         }
@@ -460,7 +455,7 @@ impl<M: ContactModel> TractionModel for ClosedForm<M> {
         ops: &[OperatingPoint],
         out: &mut [Result<Traction, Error>],
     ) -> Result<(), BatchError> {
-        batch::check_ranged_lengths(ops, out)?;
+        batch::length_check(ops.len(), out.len())?;
         batch::ranged::evaluate_ranged(self, laws, ops, out, |op| ranged_point(self, laws, op));
         Ok(())
     }

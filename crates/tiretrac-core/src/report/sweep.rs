@@ -19,6 +19,7 @@
 
 use core::cell::Cell;
 
+use crate::batch::length_check;
 use crate::contact::regions::RegionForces;
 use crate::models::model::TractionModel;
 use crate::num::quadrature::integrate;
@@ -215,14 +216,6 @@ impl SlipPath {
     #[must_use]
     pub fn point(&self, i: usize) -> OperatingPoint {
         self.line.at(self.values.value(i))
-    }
-}
-
-fn length_check(inputs: usize, outputs: usize) -> Result<(), BatchError> {
-    if inputs == outputs {
-        Ok(())
-    } else {
-        Err(BatchError::LengthMismatch { inputs, outputs })
     }
 }
 
